@@ -19,7 +19,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio) # Debian's libmatio-dev: --mat files
+# Debian's libmatio-dev: the tests read csmp's --mat files back with it (csmp writes MAT v5
+# itself, so the program does not load matio and HDF5 at start-up).
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 # SUNDIALS CVODE (METHOD STIFF, CVADAMS): Debian 12's libsundials-dev 6.4 names its targets
 # SUNDIALS::cvode_shared, ...; SUNDIALS 7 names them SUNDIALS::cvode, ...
@@ -35,6 +37,13 @@ foreach(part cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoi
   endif()
 endforeach()
 
+# The fuzz target (tests/fuzz, tools/fuzz): clang's libFuzzer over the whole pipeline, with
+# ASan and UBSan; every other target is instrumented for coverage.
+option(CSMP_FUZZ "Build the libFuzzer target tests/fuzz (clang only)" OFF)
+if(CSMP_FUZZ)
+  set(CSMP_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(CSMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -44,11 +53,12 @@ add_compile_options(-Wall -Wextra)
 file(GLOB CSMP_CORE_SOURCES CONFIGURE_DEPENDS
   interpreter/cards/*.cpp interpreter/diag/*.cpp interpreter/ast/*.cpp interpreter/parse/*.cpp
   interpreter/sema/*.cpp interpreter/sort/*.cpp interpreter/lower/*.cpp interpreter/run/*.cpp
-  interpreter/output/*.cpp interpreter/pipeline/*.cpp interpreter/fortran/*.cpp stdlib/*.cpp)
+  interpreter/output/*.cpp interpreter/pipeline/*.cpp interpreter/fortran/*.cpp interpreter/io/*.cpp
+  stdlib/*.cpp)
 
 add_library(csmp_core STATIC ${CSMP_CORE_SOURCES})
 target_include_directories(csmp_core PUBLIC interpreter ${CMAKE_SOURCE_DIR})
-target_link_libraries(csmp_core PUBLIC Boost::boost fmt::fmt PkgConfig::MATIO ${CSMP_SUNDIALS_LIBS}
+target_link_libraries(csmp_core PUBLIC Boost::boost fmt::fmt ${CSMP_SUNDIALS_LIBS}
                                         ${CMAKE_DL_LIBS})
 
 target_compile_definitions(csmp_core PUBLIC CSMP_VERSION="${PROJECT_VERSION}")
@@ -63,6 +73,12 @@ target_link_libraries(csmp PRIVATE csmp_core fa18_schedules CLI11::CLI11)
 if(CSMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(CSMP_FUZZ)
+  add_executable(fuzz_deck tests/fuzz/fuzz_deck.cpp interpreter/cli/bundled_modules.cpp)
+  target_link_libraries(fuzz_deck PRIVATE csmp_core fa18_schedules)
+  target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
 endif()
 
 option(CSMP_BUILD_BENCH "Build the benchmarks in bench/" OFF)

@@ -33,7 +33,10 @@ std::vector<std::string> register_module(csmp_module_init_fn init) {
 
 std::string load_module(const std::string& path) {
     // The module stays loaded for the life of the process: its functions are in the registry.
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // A name without a slash would be searched for in the system's library path, not here:
+    // `--load notlib.so` means the file in this folder, as every other file argument does.
+    const std::string where = path.find('/') == std::string::npos ? "./" + path : path;
+    void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
         const char* why = dlerror();
         return why ? why : "dlopen failed";

@@ -18,6 +18,9 @@ foreach(src ${CSMP_UNIT_TESTS})
   add_dependencies(${name} csmp csmp_example_module)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+foreach(t mat_writer_test output_safety_test)
+  target_link_libraries(${t} PRIVATE PkgConfig::MATIO)
+endforeach()
 
 # The F/A-18 gain schedules, three ways (tests/fa18).
 add_subdirectory(fa18)

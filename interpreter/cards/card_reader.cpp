@@ -71,6 +71,22 @@ int take_label(std::string& text, int& col) {
     return label;
 }
 
+// The first byte of a card that a card punch could not make: a control character or a byte
+// outside ASCII (half of a UTF-8 sequence). Its 0-based column, or npos.
+std::size_t first_foreign_byte(std::string_view card) {
+    for (std::size_t i = 0; i < card.size(); ++i) {
+        const auto c = static_cast<unsigned char>(card[i]);
+        if (c < 0x20 || c >= 0x7F) return i;
+    }
+    return std::string_view::npos;
+}
+
+// "byte \xC3": how a diagnostic names a foreign byte.
+std::string byte_name(unsigned char c) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    return std::string("byte \\x") + kHex[c >> 4] + kHex[c & 15];
+}
+
 } // namespace
 
 diag::SourceLoc Statement::loc(std::size_t offset) const {
@@ -118,6 +134,24 @@ Deck read_cards(std::string_view source, std::string file, diag::Sink& sink) {
             raw[i].substr(0, std::min<std::size_t>(raw[i].size(), kStatementColumns));
         deck.lines.push_back(text);
         const bool comment = !text.empty() && text[0] == '*';
+        // Input is bytes: a foreign byte in a comment or the sequence field is harmless (a
+        // warning); in a statement it is an error and the card is left out, so no later stage
+        // sees it.
+        if (auto at = first_foreign_byte(raw[i]); at != std::string_view::npos) {
+            const bool ignored =
+                comment || at >= kStatementColumns || (!in_fortran && !open && is_blank(text));
+            const std::string what =
+                byte_name(static_cast<unsigned char>(raw[i][at])) +
+                " is not a character of a CSMP card (cards are ASCII: letters, digits, blanks "
+                "and + - * / ( ) = , . ' $)";
+            const diag::SourceLoc where{line, static_cast<int>(at) + 1};
+            if (ignored) {
+                sink.warning(where, what + "; it stands in a comment or past column 72", text);
+            } else {
+                sink.error(where, what, text);
+                continue;
+            }
+        }
         if (raw[i].size() > kStatementColumns && !comment) {
 
             std::string_view field(raw[i]);

@@ -136,10 +136,10 @@ class Expander {
             fail("INCLUDE nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
             return;
         }
-        auto text = read_ ? read_(full) : std::nullopt;
-
+        std::string why = "no files can be read here";
+        auto text = read_ ? read_(full, why) : std::nullopt;
         if (!text) {
-            fail("cannot read INCLUDE file '" + full + "'");
+            fail("cannot read INCLUDE file '" + full + "': " + why);
             return;
         }
         stack.push_back(full);

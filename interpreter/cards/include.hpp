@@ -31,8 +31,10 @@ struct Expanded {
     std::vector<Directive> directives;
 };
 
-// Reads a file's text, or nothing when it cannot.
-using FileReader = std::function<std::optional<std::string>(const std::string& path)>;
+// Reads a file's text, or nothing when it cannot, with the reason in `why` ("No such file or
+// directory", "it is a directory").
+using FileReader =
+    std::function<std::optional<std::string>(const std::string& path, std::string& why)>;
 
 // Expands INCLUDE cards (at most 8 deep) and collects `*CSMP` directives. Errors (a missing
 // file, an INCLUDE cycle) are reported into `sink` at the INCLUDE card.

@@ -3,6 +3,7 @@
 //   74 I/O error.
 #include "cli/bundled_modules.hpp"
 #include "diag/diagnostics.hpp"
+#include "io/files.hpp"
 #include "output/csv_writer.hpp"
 #include "output/gnuplot_writer.hpp"
 #include "output/mat_writer.hpp"
@@ -16,9 +17,12 @@
 #include "stdlib/native_loader.hpp"
 #include "stdlib/registry.hpp"
 
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <map>
 
 #include <CLI/CLI.hpp>
@@ -26,55 +30,70 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <unistd.h>
 
 namespace {
 
-enum Exit { kOk = 0, kUsage = 64, kModelError = 65, kRuntimeFailure = 70, kIoError = 74 };
+enum Exit {
+    kOk = 0,
+    kUsage = 64,
+    kModelError = 65,
+    kRuntimeFailure = 70,
+    kIoError = 74,
+    kInterrupted = 128 // + the signal: 130 for SIGINT, 143 for SIGTERM
+};
 
 // How decks are translated, from the command line.
 struct Loading {
     bool fortran = false;              // --fortran: the deck's own FUNCTIONs under *CSMP NATIVE
     bool show_notes = false;           // `csmp check` prints notes too
     std::map<std::string, double> set; // --set NAME=VALUE
+    csmp::diag::Limits limits;         // --max-steps, --loop-budget
 };
 
-bool read_deck(const std::string& path, std::string& text) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-    return true;
+// SIGINT and SIGTERM stop a run at the end of its current step; its output is then finished
+// and renamed as after any run. A second signal ends csmp at once (SA_RESETHAND).
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_stop_signal(int sig) {
+    g_signal = sig;
+    g_stop.store(true, std::memory_order_relaxed);
+}
+void install_signal_handlers() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    // A closed pipe is an error to report (EPIPE, exit 74), not a silent death.
+    std::signal(SIGPIPE, SIG_IGN);
 }
 
 // Reads and translates a deck, printing every diagnostic; nullptr (with `code` set) on failure.
 std::unique_ptr<csmp::pipeline::Translation> load(const std::string& path, const Loading& how,
                                                   int& code) {
-    std::string text;
-    if (!read_deck(path, text)) {
-        std::fprintf(stderr, "csmp: error: cannot read deck '%s'\n", path.c_str());
+    std::string why;
+    const auto text = csmp::io::read_text_file(path, why);
+    if (!text) {
+        std::fprintf(stderr, "csmp: error: cannot read deck '%s': %s\n", path.c_str(), why.c_str());
         code = kIoError;
         return nullptr;
     }
     csmp::pipeline::Options options;
-    options.read = [](const std::string& p) -> std::optional<std::string> {
-        std::string s;
-        if (!read_deck(p, s)) return std::nullopt;
-        return s;
-    };
+    options.read = csmp::io::read_text_file;
     options.fortran = how.fortran;
     options.set = how.set;
+    options.limits = how.limits;
     options.native = csmp::cli::bundled_module;
-    auto t = csmp::pipeline::translate(text, path, options);
+    auto t = csmp::pipeline::translate(*text, path, options);
     // Notes (which FUNCTION is used, ...) are for `csmp check`; runs show warnings and errors.
     for (const auto& d : t->sink.all()) {
         if (d.severity == csmp::diag::Severity::Note && !how.show_notes && t->ok) continue;
         std::fputs(csmp::diag::format(d, t->sink.origin(d.loc.line)).c_str(), stderr);
     }
+    std::fputs(csmp::diag::dropped_line(t->sink).c_str(), stderr);
     if (!t->ok) {
         std::fprintf(stderr,
                      "csmp: %zu error%s; the deck was not run (PROBLEM CANNOT BE EXECUTED)\n",
@@ -92,6 +111,33 @@ struct RunFiles {
     bool stats = false;
 };
 
+// A result file's writer, its AtomicFile opened; nullptr (reported) when it cannot be made.
+std::unique_ptr<csmp::io::AtomicFile> result_file(const std::string& path) {
+    auto f = std::make_unique<csmp::io::AtomicFile>(path);
+    if (!f->open()) {
+        std::fprintf(stderr, "csmp: error: %s\n", f->error().c_str());
+        return nullptr;
+    }
+    return f;
+}
+
+std::string stats_line(const csmp::run::RunConfig& rc, const csmp::run::Outcome& outcome,
+                       double ms) {
+    std::string solver;
+    if (const auto& c = outcome.stats.cvode) {
+        solver = fmt::format("; CVODE: {} RHS evaluations, {} for Jacobians, {} "
+                             "Jacobians, {} nonlinear iterations",
+                             c->rhs, c->rhs_for_jacobian, c->jacobians, c->nonlinear_iterations);
+        if (c->restarts > 0)
+            solver += fmt::format(", {} restarts at switching instants", c->restarts);
+        if (c->root_evaluations > 0)
+            solver += fmt::format(", {} FINISH evaluations", c->root_evaluations);
+    }
+    return fmt::format("csmp: run {}: METHOD {}, {} steps ({} rejected), {} passes, {:.3f} ms{}\n",
+                       rc.number, rc.method->name, outcome.stats.steps, outcome.stats.rejected,
+                       outcome.stats.passes, ms, solver);
+}
+
 int run_command(const std::string& path, const Loading& how, const RunFiles& files) {
     int code = kOk;
     auto t = load(path, how, code);
@@ -104,16 +150,13 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
 
     for (const auto& [file, sep] : {std::pair{files.csv, ','}, std::pair{files.tsv, '\t'}}) {
         if (file.empty()) continue;
-        std::FILE* f = std::fopen(file.c_str(), "w");
-        if (!f) {
-            std::fprintf(stderr, "csmp: error: cannot write '%s'\n", file.c_str());
-            return kIoError;
-        }
+        auto f = result_file(file);
+        if (!f) return kIoError;
         std::vector<std::vector<std::string>> lists;
         for (const auto& rc : t->runs)
             lists.push_back(rc.print);
         owned.push_back(std::make_unique<csmp::output::CsvWriter>(
-            f, csmp::output::CsvWriter::union_of(lists), sep));
+            std::move(f), csmp::output::CsvWriter::union_of(lists), sep));
     }
 
     // PREPAR's data set (S/360: a data set for an external plotting program): written when a
@@ -126,15 +169,11 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
         const std::string file = files.prepar.empty()
                                      ? std::filesystem::path(path).stem().string() + ".prepar.csv"
                                      : files.prepar;
-        std::FILE* f = std::fopen(file.c_str(), "w");
-        if (!f) {
-            std::fprintf(stderr, "csmp: error: cannot write PREPAR's data set '%s'\n",
-                         file.c_str());
-            return kIoError;
-        }
+        auto f = result_file(file);
+        if (!f) return kIoError;
         std::fprintf(stderr, "csmp: note: PREPAR: the data set is '%s'\n", file.c_str());
         owned.push_back(std::make_unique<csmp::output::CsvWriter>(
-            f, csmp::output::CsvWriter::union_of(prepared), ',',
+            std::move(f), csmp::output::CsvWriter::union_of(prepared), ',',
             csmp::output::CsvWriter::Source::Prepar));
     } else if (!files.prepar.empty()) {
         std::fprintf(stderr, "csmp: note: --prepar: the deck has no PREPAR card; nothing "
@@ -159,66 +198,47 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
         owned.push_back(std::move(g));
     }
     if (isatty(fileno(stderr))) owned.push_back(std::make_unique<csmp::output::Progress>(stderr));
-    csmp::output::MatWriter* mat = nullptr;
-
     if (!files.mat.empty()) {
         auto m = std::make_unique<csmp::output::MatWriter>(files.mat);
-        mat = m.get();
+        if (!m->open()) {
+            std::fprintf(stderr, "csmp: error: %s\n", m->error().c_str());
+            return kIoError;
+        }
         owned.push_back(std::move(m));
     }
     std::vector<csmp::output::Writer*> writers;
     for (auto& w : owned)
         writers.push_back(w.get());
-    // The MAT file is written after the runs, also when one failed (the output so far).
-    struct MatFinish {
-        csmp::output::MatWriter* m;
-        ~MatFinish() {
-            if (!m) return;
-            if (auto why = m->finish(); !why.empty())
-                std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
-        }
-    } mat_finish{mat};
-    // After the runs (and after a failed one): what --plot wrote or could not write.
-    struct PlotReport {
-        csmp::output::GnuplotWriter* g;
-        ~PlotReport() {
-            if (!g) return;
-            for (const auto& p : g->problems())
-                std::fprintf(stderr, "csmp: error: %s\n", p.c_str());
-            if (g->written().empty() && g->problems().empty())
-                std::fprintf(stderr, "csmp: note: --plot: the deck has no OUTPUT or PRTPLT "
-                                     "request; nothing plotted\n");
-        }
-    } report{plots};
 
     csmp::run::Simulator sim(t->lowered);
     const auto& sink = t->sink;
     sim.on_warning([&](const csmp::diag::Diagnostic& d) {
         std::fputs(csmp::diag::format(d, sink.origin(d.loc.line)).c_str(), stderr);
     });
+    sim.set_cancel(&g_stop);
+    sim.set_loop_budget(how.limits.loop_instructions);
 
     for (const auto& rc : t->runs) {
+        if (g_stop.load()) break;
         const auto started = std::chrono::steady_clock::now();
         auto outcome = sim.run(rc, writers);
         if (files.stats) {
             const std::chrono::duration<double, std::milli> ms =
                 std::chrono::steady_clock::now() - started;
-            std::string solver;
-            if (const auto& c = outcome.stats.cvode) {
-                solver =
-                    fmt::format("; CVODE: {} RHS evaluations, {} for Jacobians, {} "
-                                "Jacobians, {} nonlinear iterations",
-                                c->rhs, c->rhs_for_jacobian, c->jacobians, c->nonlinear_iterations);
-                if (c->restarts > 0)
-                    solver += fmt::format(", {} restarts at switching instants", c->restarts);
-                if (c->root_evaluations > 0)
-                    solver += fmt::format(", {} FINISH evaluations", c->root_evaluations);
-            }
+            std::fputs(stats_line(rc, outcome, ms.count()).c_str(), stderr);
+        }
+        if (outcome.output_error) {
+            std::fprintf(stderr, "csmp: error: run %d: %s; the run was stopped\n", rc.number,
+                         outcome.output_error->c_str());
+            code = kIoError;
+            break;
+        }
+        if (outcome.interrupted) {
             std::fprintf(stderr,
-                         "csmp: run %d: METHOD %s, %ld steps (%ld rejected), %ld passes, %.3f "
-                         "ms%s\n",
-                         rc.number, std::string(rc.method->name).c_str(), outcome.stats.steps,
-                         outcome.stats.rejected, outcome.stats.passes, ms.count(), solver.c_str());
+                         "csmp: interrupted: run %d stopped at TIME=%s; the output so far is "
+                         "written\n",
+                         rc.number, csmp::output::exact(sim.value("TIME")).c_str());
+            break;
         }
         if (outcome.failure) {
             csmp::diag::Diagnostic d{csmp::diag::Severity::Error, outcome.failure->loc,
@@ -226,10 +246,36 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
                                          outcome.failure->message,
                                      outcome.failure->card};
             std::fputs(csmp::diag::format(d, sink.origin(d.loc.line)).c_str(), stderr);
-            return kRuntimeFailure;
+            if (outcome.failure->loop_budget)
+                std::fputs("csmp: note: a loop that needs more may be given it with "
+                           "--loop-budget N\n",
+                           stderr);
+            code = kRuntimeFailure;
+            break;
         }
     }
-    return kOk;
+    // Every result file is completed and renamed, after a failed or interrupted run too: what
+    // it holds is the output so far, whole.
+    for (auto& w : owned) {
+        if (w->close()) continue;
+        std::fprintf(stderr, "csmp: error: %s\n", w->error().c_str());
+        code = kIoError;
+    }
+    if (plots) {
+        for (const auto& p : plots->problems()) {
+            std::fprintf(stderr, "csmp: error: %s\n", p.c_str());
+            code = kIoError;
+        }
+        if (plots->written().empty() && plots->problems().empty())
+            std::fprintf(stderr, "csmp: note: --plot: the deck has no OUTPUT or PRTPLT "
+                                 "request; nothing plotted\n");
+    }
+    if (auto why = csmp::io::stream_error(stdout, "standard output"); !why.empty()) {
+        std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
+        code = kIoError;
+    }
+    if (g_stop.load() && code != kIoError) return kInterrupted + g_signal;
+    return code;
 }
 
 int check_command(const std::string& path, const Loading& how) {
@@ -263,7 +309,22 @@ int fn_command(const std::string& path, const Loading& how, const std::string& n
             v[f.params[k]] = args[k];
         std::vector<csmp::run::RuntimeTable> tables;
         csmp::run::Machine m{v.data(), &tables, &t->lowered.functions, false, false};
+        m.budget = how.limits.loop_instructions;
         csmp::run::execute(f.code, m);
+        if (m.runaway) {
+            std::fprintf(stderr,
+                         "csmp: error: FUNCTION %s ran past %lld instructions in loops; it looks "
+                         "endless (a loop that needs more may be given it with --loop-budget "
+                         "N)\n",
+                         name.c_str(), static_cast<long long>(how.limits.loop_instructions));
+            return kRuntimeFailure;
+        }
+        if (m.bad_array) {
+            std::fprintf(stderr, "csmp: error: FUNCTION %s: subscript %s is outside %s(1-%u)\n",
+                         name.c_str(), csmp::output::exact(m.bad_index).c_str(),
+                         m.bad_array->name.c_str(), m.bad_array->size);
+            return kRuntimeFailure;
+        }
         std::printf("%s\n", csmp::output::exact(v[f.result]).c_str());
         return kOk;
     }
@@ -337,7 +398,19 @@ int main(int argc, char** argv) {
     fn->add_option("ARGS", fn_args, "its arguments");
 
     std::vector<std::string> modules;
+    for (auto* sub : {run, fn}) {
+        sub->add_option("--loop-budget", how.limits.loop_instructions,
+                        "instructions one pass may spend in procedural and FORTRAN loops before "
+                        "it is stopped as an endless loop")
+            ->type_name("N")
+            ->check(CLI::PositiveNumber);
+    }
     for (auto* sub : {run, check, sort, fn}) {
+        sub->add_option("--max-steps", how.limits.steps,
+                        "steps (and output rows) a run may take; a deck asking for more is "
+                        "refused")
+            ->type_name("N")
+            ->check(CLI::PositiveNumber);
         sub->add_option("--load", modules,
                         "a native-function module (.so) to load first; repeatable")
             ->type_name("FILE")
@@ -370,13 +443,16 @@ int main(int argc, char** argv) {
         const char* first = eq == std::string::npos ? nullptr : s.data() + eq + 1;
         const auto [end, ec] = first ? std::from_chars(first, s.data() + s.size(), value)
                                      : std::from_chars_result{nullptr, std::errc::invalid_argument};
-        if (name.empty() || ec != std::errc() || end != s.data() + s.size()) {
-            std::fprintf(stderr, "csmp: error: --set wants NAME=VALUE with a number, not '%s'\n",
+        if (name.empty() || ec != std::errc() || end != s.data() + s.size() ||
+            !std::isfinite(value)) {
+            std::fprintf(stderr,
+                         "csmp: error: --set wants NAME=VALUE with a finite number, not '%s'\n",
                          s.c_str());
             return kUsage;
         }
         how.set[name] = value;
     }
+    install_signal_handlers();
     if (*run) return run_command(deck, how, files);
 
     how.show_notes = static_cast<bool>(*check);

@@ -31,9 +31,14 @@ struct Diagnostic {
     std::string card; // the physical card text (columns 1-72), echoed under the message
 };
 
+// A sink keeps the first `keep` diagnostics of each severity (diag::Limits::diagnostics) and
+// only counts the rest, so a deck with ten thousand bad cards costs neither memory nor a
+// screenful per card; error_count() counts them all.
 class Sink {
   public:
-    explicit Sink(std::string file = "") : file_(std::move(file)) {}
+    static constexpr std::size_t kKeep = 200;
+    explicit Sink(std::string file = "", std::size_t keep = kKeep)
+        : file_(std::move(file)), keep_(keep) {}
 
     void report(Severity s, SourceLoc loc, std::string message, std::string card = {});
     void error(SourceLoc loc, std::string message, std::string card = {}) {
@@ -50,6 +55,8 @@ class Sink {
     [[nodiscard]] std::size_t error_count() const { return errors_; }
     [[nodiscard]] const std::vector<Diagnostic>& all() const { return list_; }
     [[nodiscard]] const std::string& file() const { return file_; }
+    // Diagnostics counted but not kept (past `keep` of their severity).
+    [[nodiscard]] std::size_t dropped() const { return dropped_; }
 
     // Where each line of the deck came from, when INCLUDE cards spliced other files in
     // (cards/include.hpp): entry i is (file, line) of the deck's line i+1.
@@ -70,14 +77,25 @@ class Sink {
     std::vector<Origin> origins_;
 
     std::vector<Diagnostic> list_;
+    std::size_t keep_;
+    std::size_t kept_[3] = {0, 0, 0}; // by Severity
     std::size_t errors_ = 0;
+    std::size_t dropped_ = 0;
 };
 
 // Renders one diagnostic in the D11 format (with a trailing newline).
 std::string format(const Diagnostic& d, const std::string& file);
 std::string format(const Diagnostic& d, const Sink::Origin& where);
 
-// Renders all diagnostics of a sink, in the order reported.
+// Renders all diagnostics of a sink, in the order reported, then the count of those not kept
+// (dropped_line).
 std::string format_all(const Sink& sink);
+// "... and 9,970 more diagnostics not shown\n", or "" when none was dropped.
+std::string dropped_line(const Sink& sink);
+
+// Text safe to print: a byte that is not printable ASCII (a control character, half of a
+// UTF-8 sequence) is written as \xHH. `col` (1-based, optional) is moved to the same
+// character in the result.
+std::string printable(const std::string& text, int* col = nullptr);
 
 } // namespace csmp::diag

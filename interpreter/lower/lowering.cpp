@@ -132,8 +132,8 @@ class StatementLowerer final : public stdlib::BlockEmitter {
 class Lowerer {
   public:
     Lowerer(const sema::Model& m, const sema::SortedModel& s, const sema::Symbols& sym,
-            diag::Sink& sink)
-        : m_(m), sorted_(s), sink_(sink) {
+            diag::Sink& sink, const diag::Limits& limits)
+        : m_(m), sorted_(s), sink_(sink), limits_(limits) {
         out_.slot_count = kFirstFreeSlot;
         const char* system[] = {"TIME",  "KEEP",   "FINTIM", "DELT",
                                 "PRDEL", "OUTDEL", "DELMIN", "DELMAX"};
@@ -159,6 +159,11 @@ class Lowerer {
         in_dynamic_ = false;
         lower_section(sema::SectionKind::Terminal, out_.terminal);
         relocate_temps();
+        if (out_.slot_count > limits_.slots) {
+            sink_.error({}, "the lowered program needs " + std::to_string(out_.slot_count) +
+                                " slots; csmp allows at most " + std::to_string(limits_.slots));
+            return std::move(out_);
+        }
         out_.initial_values.assign(out_.slot_count, 0.0);
         for (const auto& [bits, slot] : constants_)
             out_.initial_values[slot] = std::bit_cast<double>(bits);
@@ -834,6 +839,7 @@ class Lowerer {
     const sema::Model& m_;
     const sema::SortedModel& sorted_;
     diag::Sink& sink_;
+    const diag::Limits& limits_;
     LoweredModel out_;
     std::map<std::uint64_t, Slot> constants_;
     Slot max_temps_ = 0;
@@ -1130,8 +1136,9 @@ Slot StatementLowerer::multi_call(const ast::Call& c, const stdlib::Builtin& b) 
 
 LoweredModel lower_model(const sema::Model& model, const sema::SortedModel& sorted,
                          const sema::Symbols& symbols, diag::Sink& sink,
-                         const std::vector<fortran::Subprogram>* subprograms) {
-    Lowerer l(model, sorted, symbols, sink);
+                         const std::vector<fortran::Subprogram>* subprograms,
+                         const diag::Limits& limits) {
+    Lowerer l(model, sorted, symbols, sink, limits);
     l.set_subprograms(subprograms);
     return l.run();
 }

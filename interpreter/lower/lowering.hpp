@@ -7,6 +7,7 @@
 #pragma once
 
 #include "diag/diagnostics.hpp"
+#include "diag/limits.hpp"
 #include "fortran/subprogram.hpp"
 #include "lower/program.hpp"
 #include "sema/checks.hpp"
@@ -61,6 +62,7 @@ struct LoweredModel {
 
 LoweredModel lower_model(const sema::Model& model, const sema::SortedModel& sorted,
                          const sema::Symbols& symbols, diag::Sink& sink,
-                         const std::vector<fortran::Subprogram>* subprograms = nullptr);
+                         const std::vector<fortran::Subprogram>* subprograms = nullptr,
+                         const diag::Limits& limits = {});
 
 } // namespace csmp::lower

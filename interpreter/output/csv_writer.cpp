@@ -6,8 +6,9 @@
 
 namespace csmp::output {
 
-CsvWriter::CsvWriter(std::FILE* file, std::vector<std::string> columns, char sep, Source source)
-    : file_(file), columns_(std::move(columns)), sep_(sep), source_(source) {
+CsvWriter::CsvWriter(std::unique_ptr<io::AtomicFile> file, std::vector<std::string> columns,
+                     char sep, Source source)
+    : file_(std::move(file)), columns_(std::move(columns)), sep_(sep), source_(source) {
     std::string header = "RUN";
     header += sep_;
     header += "TIME";
@@ -16,11 +17,7 @@ CsvWriter::CsvWriter(std::FILE* file, std::vector<std::string> columns, char sep
         header += n;
     }
     header += '\n';
-    std::fputs(header.c_str(), file_);
-}
-
-CsvWriter::~CsvWriter() {
-    if (file_) std::fclose(file_);
+    file_->write(header);
 }
 
 std::vector<std::string> CsvWriter::union_of(const std::vector<std::vector<std::string>>& lists) {
@@ -59,11 +56,9 @@ void CsvWriter::row(double time, const std::vector<double>& values, RowKind kind
         if (w >= 0) line_ += exact(values[static_cast<std::size_t>(w)]);
     }
     line_ += '\n';
-    std::fputs(line_.c_str(), file_);
+    file_->write(line_);
 }
 
-void CsvWriter::end_run(const RunEnd&) {
-    std::fflush(file_);
-}
+void CsvWriter::end_run(const RunEnd&) {}
 
 } // namespace csmp::output

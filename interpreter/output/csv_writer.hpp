@@ -9,9 +9,10 @@
 // variables it does not print empty.
 #pragma once
 
+#include "io/files.hpp"
 #include "output/writer.hpp"
 
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,22 +21,23 @@ namespace csmp::output {
 class CsvWriter final : public Writer {
   public:
     enum class Source { Print, Prepar };
-    // Takes ownership of `file` (closed in the destructor). `sep` is ',' (CSV) or '\t' (TSV).
-    CsvWriter(std::FILE* file, std::vector<std::string> columns, char sep = ',',
-              Source source = Source::Print);
-    ~CsvWriter() override;
-    CsvWriter(const CsvWriter&) = delete;
-    CsvWriter& operator=(const CsvWriter&) = delete;
+    // Writes into `file` (opened; renamed onto its target by close()). `sep` is ',' (CSV) or
+    // '\t' (TSV).
+    CsvWriter(std::unique_ptr<io::AtomicFile> file, std::vector<std::string> columns,
+              char sep = ',', Source source = Source::Print);
 
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;
     void end_run(const RunEnd& e) override;
+    [[nodiscard]] bool failed() const override { return file_->failed(); }
+    [[nodiscard]] std::string error() const override { return file_->error(); }
+    bool close() override { return file_->commit(); }
 
     // The columns for a list of runs' PRINT lists: every name once, in order of first use.
     static std::vector<std::string> union_of(const std::vector<std::vector<std::string>>& lists);
 
   private:
-    std::FILE* file_;
+    std::unique_ptr<io::AtomicFile> file_;
     std::vector<std::string> columns_;
     char sep_;
     Source source_;

@@ -85,7 +85,7 @@ void PrintTable::end_run(const RunEnd& e) {
         put(fmt::format("\n$$$ SIMULATION HALTED FOR FINISH CONDITION {}  {}\n", e.finish_variable,
                         csmp_value(e.finish_value)));
     }
-    std::fflush(out_);
+    out_.flush();
 }
 
 } // namespace csmp::output

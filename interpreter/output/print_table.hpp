@@ -7,6 +7,7 @@
 //   $$$ SIMULATION HALTED FOR FINISH CONDITION <name> <value>  at the end of the run.
 #pragma once
 
+#include "output/listing_stream.hpp"
 #include "output/writer.hpp"
 
 #include <cstdio>
@@ -22,6 +23,9 @@ class PrintTable final : public Writer {
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;
     void end_run(const RunEnd& e) override;
+    [[nodiscard]] bool failed() const override { return out_.failed(); }
+    [[nodiscard]] std::string error() const override { return out_.error(); }
+    bool close() override { return out_.flush(); }
 
     // Just the table (no TIMER header, no end line): OUTPUT lists of 6 or more variables.
     void begin_rows(const RunHeader& h);
@@ -29,9 +33,9 @@ class PrintTable final : public Writer {
 
   private:
     void flush_transposed();
-    void put(const std::string& s) { std::fputs(s.c_str(), out_); }
+    void put(const std::string& s) { out_.put(s); }
 
-    std::FILE* out_;
+    ListingStream out_;
     std::vector<std::string> names_;
     bool transposed_ = false;
     std::vector<double> times_;

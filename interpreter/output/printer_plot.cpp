@@ -119,7 +119,7 @@ void PrinterPlots::end_run(const RunEnd& e) {
                             r.min_time, r.max, r.max_time));
         }
     }
-    std::fflush(out_);
+    out_.flush();
 }
 
 void PrinterPlots::plot_against_time(const PlotRequest& p, std::vector<std::string> names) {
@@ -264,7 +264,7 @@ void PrinterPlots::prtplt(const PlotVariable& v) {
 }
 
 void PrinterPlots::table(const std::vector<std::string>& names) {
-    PrintTable t(out_);
+    PrintTable t(out_.file());
     RunHeader h;
     h.names = names;
     t.begin_rows(h);

@@ -17,6 +17,7 @@
 //   RANGE: "PROBLEM DURATION", then per variable its minimum and maximum and their times.
 #pragma once
 
+#include "output/listing_stream.hpp"
 #include "output/writer.hpp"
 
 #include <cstdio>
@@ -31,6 +32,9 @@ class PrinterPlots final : public Writer {
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;
     void end_run(const RunEnd& e) override;
+    [[nodiscard]] bool failed() const override { return out_.failed(); }
+    [[nodiscard]] std::string error() const override { return out_.error(); }
+    bool close() override { return out_.flush(); }
 
     // The "nice" 4-division scale for data in [lo, hi].
     static std::pair<double, double> nice_scale(double lo, double hi);
@@ -41,9 +45,9 @@ class PrinterPlots final : public Writer {
     void plot_xy(const PlotRequest& p);
     void prtplt(const PlotVariable& v);
     void table(const std::vector<std::string>& names);
-    void put(const std::string& s) { std::fputs(s.c_str(), out_); }
+    void put(const std::string& s) { out_.put(s); }
 
-    std::FILE* out_;
+    ListingStream out_;
     RunHeader head_;
     std::vector<double> times_;
     std::vector<std::vector<double>> rows_;

@@ -40,6 +40,7 @@ struct RangeEntry {
 
 struct RunEnd {
     bool failed = false;
+    bool interrupted = false;    // cancelled (SIGINT, a host's stop): the rows so far are the run
     std::string finish_variable; // TIME when FINTIM was reached
     double finish_value = 0;
     double start_time = 0, end_time = 0;
@@ -55,6 +56,15 @@ class Writer {
     virtual void row(double time, const std::vector<double>& values, RowKind kind) = 0;
 
     virtual void end_run(const RunEnd& e) = 0;
+
+    // Output that cannot be written ends the run (D11's exit 74): a writer that failed says so
+    // here, with what and why ("cannot write 'o.csv': No space left on device"). The run
+    // loop asks after every row it sends.
+    [[nodiscard]] virtual bool failed() const { return false; }
+    [[nodiscard]] virtual std::string error() const { return ""; }
+    // After the last run (also after a failed or interrupted one): completes the output, so a
+    // file is whole under its final name. False when that failed (error() says why).
+    virtual bool close() { return !failed(); }
 };
 
 } // namespace csmp::output

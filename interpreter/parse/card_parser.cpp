@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 
 namespace csmp::parse {
@@ -312,6 +315,7 @@ class CardParser {
                         skip_blanks(st.text, static_cast<std::size_t>(first - st.text.cbegin())));
             if (ok && first == last) return true;
             auto at = static_cast<std::size_t>(first - st.text.cbegin());
+            if (auto range = out_of_range(st.text, at)) return report(st, at, *range);
             if (!ok) return report(st, from, "could not read this card as " + article(what));
             // A number that stops short ("1.0E", "1.2.3") leaves its tail behind.
             const auto digitish = [](char c) {
@@ -328,6 +332,7 @@ class CardParser {
 
         } catch (const x3::expectation_failure<iterator_type>& e) {
             auto at = skip_blanks(st.text, static_cast<std::size_t>(e.where() - st.text.cbegin()));
+            if (auto range = out_of_range(st.text, at)) return report(st, at, *range);
             std::string found =
                 at < st.text.size() ? "'" + std::string(1, st.text[at]) + "'" : "end of card";
             return report(st, at, "expected " + e.which() + ", found " + found);
@@ -335,6 +340,36 @@ class CardParser {
     }
 
   private:
+    // The grammar's number parser refuses a number too large for a double (1.0E400): when one
+    // starts at `at`, the message that says so.
+    static std::optional<std::string> out_of_range(const std::string& text, std::size_t at) {
+        std::size_t e = at;
+        const auto digits = [&] {
+            while (e < text.size() && std::isdigit(static_cast<unsigned char>(text[e])))
+                ++e;
+        };
+        digits();
+        if (e < text.size() && text[e] == '.') ++e, digits();
+        if (e == at || e >= text.size() || std::string("EeDd").find(text[e]) == std::string::npos)
+            return std::nullopt;
+        ++e;
+        if (e < text.size() && (text[e] == '+' || text[e] == '-')) ++e;
+        const std::size_t exponent = e;
+        digits();
+        if (e == exponent) return std::nullopt;
+        std::string literal = text.substr(at, e - at);
+        std::string c_form = literal;
+        for (auto& ch : c_form)
+            if (ch == 'D' || ch == 'd') ch = 'E';
+        errno = 0;
+        const double v = std::strtod(c_form.c_str(), nullptr);
+        if (!std::isinf(v) && errno != ERANGE) return std::nullopt;
+        if (v != 0 && !std::isinf(v)) return std::nullopt; // denormal: representable, accepted
+        return "number out of range: " + literal +
+               (v == 0 ? " is below the smallest REAL (about 4.9E-324)"
+                       : " is beyond the largest REAL (about 1.8E308)");
+    }
+
     static std::string article(const std::string& what) {
         if (what.empty()) return what;
         return (std::string("aeiou").find(what[0]) != std::string::npos ? "an " : "a ") + what;

@@ -47,7 +47,7 @@ void apply_native_directives(Translation& t, const std::vector<cards::Directive>
 
 std::unique_ptr<Translation> translate(const std::string& source, const std::string& file,
                                        const Options& options) {
-    auto t = std::make_unique<Translation>(file);
+    auto t = std::make_unique<Translation>(file, options.limits.diagnostics);
     const auto expanded = cards::expand_includes(source, file, options.read, t->sink);
     t->deck = cards::read_cards(expanded.text, file, t->sink);
     auto cards = parse::parse_cards(t->deck, t->sink);
@@ -62,17 +62,19 @@ std::unique_ptr<Translation> translate(const std::string& source, const std::str
         else
             subs.functions[f.name] = static_cast<int>(f.params.size());
     }
-    t->model = sema::build_model(t->deck, cards, subs, t->sink);
+    t->model = sema::build_model(t->deck, cards, options.limits, subs, t->sink);
 
     t->model.unparsed_cards = t->deck.statements.size() - cards.size();
+    if (t->model.over_budget) return t;
 
     // Name checks and the sort still run after parse errors, so one run reports every problem
     // of the deck; lowering and run planning need a clean model.
     t->sorted = sema::check_model(t->model, t->symbols, t->sink);
-    t->runs =
-        run::plan_runs(t->model, t->sink, options.set); // its errors are reported even after others
+    t->runs = run::plan_runs(t->model, t->sink, options.set,
+                             options.limits); // reported even after others
     if (t->sink.has_errors()) return t;
-    t->lowered = lower::lower_model(t->model, t->sorted, t->symbols, t->sink, &t->functions);
+    t->lowered =
+        lower::lower_model(t->model, t->sorted, t->symbols, t->sink, &t->functions, options.limits);
     t->ok = !t->sink.has_errors();
     return t;
 }

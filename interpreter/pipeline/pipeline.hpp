@@ -5,6 +5,7 @@
 #include "cards/card_reader.hpp"
 #include "cards/include.hpp"
 #include "diag/diagnostics.hpp"
+#include "diag/limits.hpp"
 #include "fortran/subprogram.hpp"
 #include "lower/lowering.hpp"
 #include "run/config.hpp"
@@ -33,7 +34,7 @@ struct Translation {
     std::vector<fortran::Subprogram> functions; // FORTRAN FUNCTIONs after STOP
     bool ok = false;
 
-    explicit Translation(std::string file) : sink(std::move(file)) {}
+    Translation(std::string file, std::size_t keep) : sink(std::move(file), keep) {}
 };
 
 // What a translation may reach outside the deck text.
@@ -41,6 +42,7 @@ struct Options {
     cards::FileReader read; // INCLUDE files (default: none can be read)
     bool fortran = false;   // --fortran: the deck's own FUNCTIONs even under *CSMP NATIVE
     std::map<std::string, double> set; // --set NAME=VALUE for every run (upper-case names)
+    diag::Limits limits;               // budgets of translation and of every run
 
     // A bundled native module by name (upper case): registers it (once) and gives the names
     // of its functions, or nothing when csmp has no such module.

@@ -44,6 +44,9 @@ void apply_reset(const std::vector<std::string>& names, Accumulated& acc) {
 } // namespace
 
 std::string resolve_timing(const std::map<std::string, double>& cards, const Method& m, Timing& t) {
+    for (const auto& [name, value] : cards) {
+        if (!std::isfinite(value)) return name + " must be a finite number";
+    }
     auto fintim = get(cards, "FINTIM");
     if (!fintim || *fintim == 0)
         return "FINTIM IS ZERO. THIS CASE CANNOT BE EXECUTED (give TIMER FINTIM=...)";
@@ -94,9 +97,30 @@ std::string resolve_timing(const std::map<std::string, double>& cards, const Met
     return "";
 }
 
+std::string check_budget(const Timing& t, const Method& m, double limit) {
+    // Computed in double: FINTIM/DELT of 1e300 must not overflow an integer step count.
+    const double rows = t.fintim / std::min(t.prdel, t.outdel);
+    if (!(rows <= limit))
+        return fmt::format("the run would make {:.4g} output rows (FINTIM/min(PRDEL,OUTDEL) = "
+                           "{}/{}); csmp allows at most {:.4g} per run",
+                           rows, t.fintim, std::min(t.prdel, t.outdel), limit);
+    const double steps = t.fintim / t.delt;
+    if (m.kind == StepKind::Fixed && !(steps <= limit))
+        return fmt::format("the run would take {:.4g} steps (FINTIM/DELT = {}/{}); csmp allows at "
+                           "most {:.4g} per run",
+                           steps, t.fintim, t.delt, limit);
+    return "";
+}
+
 std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
-                                 const std::map<std::string, double>& overrides) {
+                                 const std::map<std::string, double>& overrides,
+                                 const diag::Limits& limits) {
     std::vector<RunConfig> runs;
+    for (const auto& [name, value] : overrides) {
+        if (!std::isfinite(value))
+            sink.error({}, "--set " + name + ": the value must be a finite number, not " +
+                               output::exact(value));
+    }
     // --set names: a TIMER variable, or a name some data card of the deck gives.
     for (const auto& [name, value] : overrides) {
         bool known = sema::is_timer_variable(name);
@@ -190,6 +214,7 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
         }
         Timing timing;
         std::string problem = resolve_timing(acc.timer, *method, timing);
+        if (problem.empty()) problem = check_budget(timing, *method, limits.steps);
         const bool follow_on = !acc.timer.count("FINTIM") && model.unparsed_cards > 0;
         if (!problem.empty() && !follow_on) {
             sink.error(block.end.loc, problem + " (run " + std::to_string(number) + ")",

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "diag/diagnostics.hpp"
+#include "diag/limits.hpp"
 #include "run/methods.hpp"
 #include "sema/model.hpp"
 
@@ -46,7 +47,12 @@ std::string resolve_timing(const std::map<std::string, double>& cards, const Met
 // One RunConfig per run of the deck, or nothing (with errors in `sink`) when a run's data is
 // incomplete (no FINTIM, unknown METHOD, ...).
 // `overrides` (--set NAME=VALUE) replace data and TIMER values in every run.
+// `limits.steps` bounds each run's steps and output rows (refused here, with the number).
 std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
-                                 const std::map<std::string, double>& overrides = {});
+                                 const std::map<std::string, double>& overrides = {},
+                                 const diag::Limits& limits = {});
+
+// "" or why a run with this timing is refused: more output rows, or fixed steps, than `limit`.
+std::string check_budget(const Timing& t, const Method& m, double limit);
 
 } // namespace csmp::run

@@ -24,7 +24,8 @@ class Simulator::CvodeBridge final : public CvodeModel {
 
     int derivatives(double t, const double* y, double* dydt) override {
         evaluate(t, y);
-        if (s_.mach_.bad_array || s_.mach_.failed_loop >= 0) return -1; // reported by the run
+        if (s_.mach_.bad_array || s_.mach_.runaway || s_.mach_.failed_loop >= 0)
+            return -1; // reported by the run
         for (std::size_t i = 0; i < s_.m_.states.size(); ++i) {
             dydt[i] = s_.v_[s_.m_.states[i].deriv];
             if (!std::isfinite(dydt[i])) {

@@ -29,11 +29,13 @@ Simulator::Simulator(const lower::LoweredModel& model) : m_(model), v_(model.slo
 }
 
 void Simulator::pass(double time, bool keep, bool first) {
+    if (mach_.runaway) return; // an endless loop stopped a pass: the run ends at this step
     v_[lower::kTimeSlot] = time;
     v_[lower::kKeepSlot] = keep ? 1.0 : 0.0;
     mach_.first_pass = first;
+    mach_.budget = loop_budget_;
     execute(m_.prologue, mach_);
-    execute(m_.dynamic, mach_);
+    if (!mach_.runaway) execute(m_.dynamic, mach_);
     ++stats_.passes;
     if (keep) { // RANGE: every accepted point
         for (std::size_t i = 0; i < ranges_.size(); ++i) {
@@ -48,7 +50,9 @@ void Simulator::pass(double time, bool keep, bool first) {
 }
 
 void Simulator::execute_section(const lower::Program& p, bool first) {
+    if (mach_.runaway) return;
     mach_.first_pass = first;
+    mach_.budget = loop_budget_;
     execute(p, mach_);
     if (mach_.table_warning) report_table_warnings(p);
 }
@@ -204,7 +208,15 @@ bool Simulator::keep_going(double time, output::RowKind row, const std::vector<o
     }
     const bool finished = finish_reached();
     if (finished) row = {true, true}; // the run's last row
-    if (row.printed || row.output) emit(time, row, w);
+    if (row.printed || row.output) {
+        emit(time, row, w);
+        for (const auto* x : w) {
+            if (!x->failed()) continue;
+            out.output_error = x->error();
+            end.failed = true;
+            return false;
+        }
+    }
     if (!check_finite(time, out)) {
 
         end.failed = true;
@@ -213,6 +225,10 @@ bool Simulator::keep_going(double time, output::RowKind row, const std::vector<o
     if (finished) {
         end.finish_variable = finish_name_;
         end.finish_value = finish_value_;
+        return false;
+    }
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) {
+        out.interrupted = end.interrupted = end.failed = true;
         return false;
     }
     return true;
@@ -230,6 +246,27 @@ void Simulator::debug_hook(void* self, int count) {
 // An IMPL loop that did not converge, or a subscript outside its array, in any pass since the
 // last accepted point.
 bool Simulator::runtime_fault(double time, Outcome& out) {
+    if (mach_.runaway) {
+        // The model statement the pass was in, and the FORTRAN subprogram the loop is in.
+        const auto& caller = *mach_.runaway_caller;
+        const auto statement = caller.origin.empty() ? 0 : caller.origin[mach_.runaway_caller_pc];
+        const auto& st =
+            statement < m_.statements.size() ? m_.statements[statement] : lower::StatementInfo{};
+        std::string where = "the procedural code of " + st.name;
+        for (const auto& f : m_.functions) {
+            if (&f.code == mach_.runaway)
+                where = std::string(f.subroutine ? "SUBROUTINE " : "FUNCTION ") + f.name +
+                        " (called for " + st.name + ")";
+        }
+        out.failure = Failure{st.loc, st.card,
+                              fmt::format("at TIME={}, a loop in {} ran past {} instructions in "
+                                          "one pass; it looks endless (a GO TO back to itself, "
+                                          "or an IF that never lets it out)",
+                                          time, where, loop_budget_),
+                              true};
+        mach_.runaway = nullptr;
+        return true;
+    }
     if (mach_.bad_array) {
         const auto& a = *mach_.bad_array;
         const auto& st = m_.statements[a.statement];
@@ -410,7 +447,7 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
         end.finish_variable = "TIME";
         end.finish_value = rc.timing.fintim;
     }
-    if (!out.failure) {
+    if (!out.failure && !out.interrupted && !out.output_error) {
         execute_section(m_.terminal, false);
         if (runtime_fault(v_[lower::kTimeSlot], out)) end.failed = true;
     }

@@ -8,6 +8,7 @@
 // Fixed-step TIME is n*DELT (output times k*PRDEL) so sampling never drifts (D3).
 #pragma once
 
+#include "diag/limits.hpp"
 #include "lower/lowering.hpp"
 #include "output/writer.hpp"
 #include "run/config.hpp"
@@ -16,7 +17,9 @@
 #include "run/output_clock.hpp"
 #include "run/vm.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <memory>
 
@@ -42,6 +45,7 @@ struct Failure {
     diag::SourceLoc loc;
     std::string card;
     std::string message;
+    bool loop_budget = false; // a pass spent its loop budget (a host may say how to raise it)
 };
 
 struct Stats {
@@ -53,6 +57,9 @@ struct Stats {
 
 struct Outcome {
     std::optional<Failure> failure;
+    // A writer could not write (its message names the file): the run stopped there.
+    std::optional<std::string> output_error;
+    bool interrupted = false; // stopped by the cancel flag at the end of a step
     Stats stats;
 };
 
@@ -65,6 +72,12 @@ class Simulator {
 
     // Receives the warnings of a run as they happen (function generators out of range).
     void on_warning(std::function<void(const diag::Diagnostic&)> f) { warn_ = std::move(f); }
+    // A run stops at the end of the step in which `*flag` becomes true (SIGINT, a host's
+    // stop button), with its rows so far: Outcome::interrupted. The flag may be set from
+    // another thread or a signal handler.
+    void set_cancel(const std::atomic<bool>* flag) { cancel_ = flag; }
+    // The instructions one pass may spend in loops (diag::Limits::loop_instructions).
+    void set_loop_budget(std::int64_t budget) { loop_budget_ = budget; }
 
     // The slot array after the last run (for tests).
     [[nodiscard]] double value(const std::string& name) const { return v_[m_.slot(name)]; }
@@ -155,6 +168,8 @@ class Simulator {
     const lower::LoweredModel& m_;
     std::vector<double> v_;
     Machine mach_;
+    const std::atomic<bool>* cancel_ = nullptr;
+    std::int64_t loop_budget_ = diag::Limits{}.loop_instructions;
     std::unique_ptr<DebugDump> debug_;    // CALL DEBUG's dump, made at a run's first dump
     std::vector<std::string> debug_data_; // the run's data names (its PARAMETERS)
 

@@ -36,6 +36,24 @@ double table_lookup(const lower::TableSite& site, double x, Machine& m, bool com
     }
     return y;
 }
+// A backward jump from `pc` to `target` repeats the instructions between them: charged to the
+// pass's loop budget. False (the runaway recorded) when the budget is spent.
+[[gnu::noinline]] bool out_of_budget(const lower::Program& p, std::size_t pc, Machine& m) {
+    m.runaway = m.runaway_caller = &p;
+    m.runaway_pc = m.runaway_caller_pc = static_cast<std::uint32_t>(pc);
+    return true;
+}
+// The pc that the loop's ++pc turns into `target`. In size_t: a jump to instruction 0 wraps
+// to SIZE_MAX and back to 0 (in the 32-bit operand type it would leave the program).
+constexpr std::size_t jump_to(std::uint32_t target) {
+    return static_cast<std::size_t>(target) - 1;
+}
+inline bool charge(const lower::Program& p, std::size_t pc, std::size_t target, Machine& m) {
+    if (target > pc) return false;
+    m.budget -= static_cast<std::int64_t>(pc - target + 1);
+    return m.budget < 0 && out_of_budget(p, pc, m);
+}
+
 } // namespace
 
 // The rarely run instructions, out of the hot loop's way (its switch stays compact).
@@ -108,18 +126,30 @@ void execute(const lower::Program& p, Machine& m) {
         case Op::Or: v[i.a] = v[i.b] != 0.0 || v[i.c] != 0.0 ? 1.0 : 0.0; break;
         case Op::Not: v[i.a] = v[i.b] == 0.0 ? 1.0 : 0.0; break;
         case Op::Trunc: v[i.a] = std::trunc(v[i.b]); break;
-        case Op::Jump: pc = i.b - 1; break;
+        case Op::Jump:
+            if (charge(p, pc, i.b, m)) return;
+            pc = jump_to(i.b);
+            break;
         case Op::JumpIfFalse:
-            if (v[i.a] == 0.0) pc = i.b - 1;
+            if (v[i.a] == 0.0) {
+                if (charge(p, pc, i.b, m)) return;
+                pc = jump_to(i.b);
+            }
             break;
         case Op::ArithIf: {
             const double x = v[i.a];
-            pc = p.jumps[i.b + (x < 0.0 ? 0 : x == 0.0 ? 1 : 2)] - 1;
+            const std::uint32_t target = p.jumps[i.b + (x < 0.0 ? 0 : x == 0.0 ? 1 : 2)];
+            if (charge(p, pc, target, m)) return;
+            pc = jump_to(target);
             break;
         }
         case Op::ComputedGoto: {
             const double k = std::trunc(v[i.a]);
-            if (k >= 1 && k <= i.n) pc = p.jumps[i.b + static_cast<std::size_t>(k) - 1] - 1;
+            if (k >= 1 && k <= i.n) {
+                const std::uint32_t target = p.jumps[i.b + static_cast<std::size_t>(k) - 1];
+                if (charge(p, pc, target, m)) return;
+                pc = jump_to(target);
+            }
             break;
         }
         case Op::CallDeck:
@@ -135,6 +165,11 @@ void execute(const lower::Program& p, Machine& m) {
                 if (f.writes[k]) std::copy_n(v + f.params[k], f.sizes[k], v + list[k]);
             }
             if (i.op == Op::CallDeck) v[i.a] = v[f.result];
+            if (m.runaway) { // the outermost caller names the statement
+                m.runaway_caller = &p;
+                m.runaway_caller_pc = static_cast<std::uint32_t>(pc);
+                return;
+            }
             if (m.bad_array) return;
             break;
         }
@@ -184,7 +219,7 @@ void execute(const lower::Program& p, Machine& m) {
                 m.failed_loop = static_cast<int>(i.c);
                 m.failed_program = &p;
             } else {
-                pc = loop.start - 1; // the loop's first statement next
+                pc = jump_to(loop.start); // the loop's first statement next
             }
             break;
         }

@@ -3,6 +3,7 @@
 
 #include "lower/program.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -30,6 +31,15 @@ struct Machine {
     void (*debug)(void* context, int count) = nullptr;
     void* debug_context = nullptr;
     std::FILE* listing = stdout; // where WRITE prints
+    // The loop budget of this pass (diag::Limits::loop_instructions): every backward jump
+    // charges the instructions it repeats. When it runs out the pass stops there (sticky):
+    // `runaway` is the innermost program and instruction, `runaway_caller` the outermost (the
+    // model statement, when the loop is in a FORTRAN subprogram it calls).
+    std::int64_t budget = 0;
+    const lower::Program* runaway = nullptr;
+    std::uint32_t runaway_pc = 0;
+    const lower::Program* runaway_caller = nullptr;
+    std::uint32_t runaway_caller_pc = 0;
 };
 
 // Executes `p` once. Memory cells change only when v[KEEP] is 1 (or seed in the first pass).

@@ -19,9 +19,10 @@ using ast::CardKind;
 
 class ModelBuilder {
   public:
-    ModelBuilder(const cards::Deck& deck, const DeckSubprograms& subprograms, diag::Sink& sink)
+    ModelBuilder(const cards::Deck& deck, const DeckSubprograms& subprograms, diag::Sink& sink,
+                 const diag::Limits& limits)
         : deck_(deck), sink_(sink), functions_(subprograms.functions),
-          subroutines_(subprograms.subroutines) {
+          subroutines_(subprograms.subroutines), limits_(limits) {
         model_.file = deck.file;
         model_.lines = &deck.lines;
 
@@ -164,9 +165,30 @@ class ModelBuilder {
     // STORAGE and FIXED declare for the whole deck, wherever they stand; so does an array
     // integrator Y=INTGRL(IC,X,N), which creates Y, IC and X with N elements each.
     void declare_arrays(const std::vector<ast::Card>& cards) {
+        std::size_t total = 0;
         auto declare = [&](const ast::Card& c, const std::string& name, int size,
                            std::size_t offset) {
+            // Every element is a variable of the sort: the budget keeps a typing slip
+            // (STORAGE K(2000000000)) from taking the machine.
+            if (static_cast<std::size_t>(size) > limits_.array_elements) {
+                error(c, offset,
+                      "array " + name + " has " + std::to_string(size) +
+                          " elements; csmp allows at most " +
+                          std::to_string(limits_.array_elements) + " in one array");
+                model_.over_budget = true;
+                return;
+            }
             auto [it, fresh] = model_.arrays.emplace(name, size);
+            if (fresh && (total += static_cast<std::size_t>(size)) > limits_.total_array_elements) {
+                error(c, offset,
+                      "the deck's arrays have more than " +
+                          std::to_string(limits_.total_array_elements) +
+                          " elements together (array " + name + " passes the limit)");
+                model_.arrays.erase(it);
+                total -= static_cast<std::size_t>(size);
+                model_.over_budget = true;
+                return;
+            }
             if (!fresh && it->second != size)
                 error(c, offset,
                       "array " + name + " has " + std::to_string(it->second) +
@@ -373,6 +395,10 @@ class ModelBuilder {
 
     void open_nosort(const ast::Card& c) {
         if (current_ == SectionKind::Terminal) return; // TERMINAL is procedural already
+        if (after_first_end_) {
+            error(c, first_offset(c), "the model structure cannot change after the first END card");
+            return;
+        }
         if (!seen_segment_) current_ = SectionKind::Dynamic;
         open_nosort_ = std::make_unique<OpenProcedure>();
         open_nosort_->block.name = "NOSORT";
@@ -391,7 +417,7 @@ class ModelBuilder {
             if (!st.outputs_are_states())
                 before.insert(before.end(), st.outputs.begin(), st.outputs.end());
         const std::string name = generated_name();
-        add_procedural(std::move(block), open->where, name);
+        if (!add_procedural(std::move(block), open->where, name)) return;
         auto& s = sec.statements.back();
         for (const auto& b : before) {
             s.inputs.push_back(b);
@@ -568,12 +594,13 @@ class ModelBuilder {
     // Adds a procedural block as one statement. D6: its inputs are the names it reads before
 
     // writing them (in written order), its outputs every name it writes.
-    void add_procedural(ProceduralBlock block, const Located& at,
+    // False (reported) when the block cannot be added.
+    bool add_procedural(ProceduralBlock block, const Located& at,
                         const std::string& first_output = "") {
         if (after_first_end_) {
             sink_.error(at.loc, "the model structure cannot change after the first END card",
                         at.card);
-            return;
+            return false;
         }
         check_procedural_calls(block);
         Statement s;
@@ -651,6 +678,7 @@ class ModelBuilder {
         s.group = open_group_;
         model_.section(current_).statements.push_back(std::move(s));
         ++structure_statements_;
+        return true;
     }
 
     // Renames inside a procedural statement for one macro invocation.
@@ -805,13 +833,33 @@ class ModelBuilder {
                       std::to_string(call.args.size()) + " (INCORRECT MACRO STATEMENT)");
             return;
         }
-        if (++macro_depth_ > kMaxMacroDepth) {
+        if (macro_budget_spent_) return; // reported once, at the call that spent it
+        if (std::find(active_macros_.begin(), active_macros_.end(), def.name) !=
+            active_macros_.end()) {
+            std::string chain;
+            for (const auto& m : active_macros_)
+                chain += m + " -> ";
             error(c, call.function.offset,
-                  "macros nested more than " + std::to_string(kMaxMacroDepth) +
-                      " deep (does MACRO " + def.name + " call itself?)");
-            --macro_depth_;
+                  "MACRO " + def.name + " is called inside its own expansion (" + chain + def.name +
+                      "): a macro may call other macros, but not call itself");
             return;
         }
+        if (active_macros_.size() >= kMaxMacroDepth) {
+            error(c, call.function.offset,
+                  "macros nested more than " + std::to_string(kMaxMacroDepth) + " deep");
+            return;
+        }
+        macro_statements_ += def.body.size() + def.code.size();
+        if (macro_statements_ > limits_.macro_statements) {
+            error(c, call.function.offset,
+                  "expanding MACRO " + def.name + " passes " +
+                      std::to_string(limits_.macro_statements) +
+                      " statements made by macro calls in this deck (do macros call each other "
+                      "many times over?)");
+            macro_budget_spent_ = model_.over_budget = true;
+            return;
+        }
+        active_macros_.push_back(def.name);
         Substitution sub;
         for (std::size_t k = 0; k < def.inputs.size(); ++k)
             sub.inputs[def.inputs[k]] = &call.args[k];
@@ -834,7 +882,7 @@ class ModelBuilder {
             assignment(*body, copy);
         }
         if (def.procedural) expand_procedural(c, a, call, def, sub);
-        --macro_depth_;
+        active_macros_.pop_back();
     }
 
     void assignment(const ast::Card& c) { assignment(c, std::get<ast::Assignment>(c.body)); }
@@ -1204,6 +1252,7 @@ class ModelBuilder {
             } else {
                 d.multi = true;
                 expand_list(c, boost::get<std::vector<ast::ListEntry>>(it.value), d.values);
+                if (d.values.empty()) continue; // every entry was refused (reported)
             }
             run().data.push_back(std::move(d));
         }
@@ -1421,8 +1470,11 @@ class ModelBuilder {
     std::string
         barrier_; // the last NOSORT section of the current section: later statements follow it
     std::map<std::string, MacroDef> macros_;
-    int macro_depth_ = 0;
-    static constexpr int kMaxMacroDepth = 50;
+    const diag::Limits& limits_;
+    std::vector<std::string> active_macros_; // the macro calls being expanded, outermost first
+    static constexpr std::size_t kMaxMacroDepth = 50;
+    std::size_t macro_statements_ = 0; // statements made by macro calls so far
+    bool macro_budget_spent_ = false;
     Located open_group_card_;
 
     int structure_statements_ = 0;
@@ -1431,8 +1483,9 @@ class ModelBuilder {
 } // namespace
 
 Model build_model(const cards::Deck& deck, const std::vector<ast::Card>& cards,
-                  const DeckSubprograms& subprograms, diag::Sink& sink) {
-    return ModelBuilder(deck, subprograms, sink).build(cards);
+                  const diag::Limits& limits, const DeckSubprograms& subprograms,
+                  diag::Sink& sink) {
+    return ModelBuilder(deck, subprograms, sink, limits).build(cards);
 }
 
 } // namespace csmp::sema

@@ -4,6 +4,7 @@
 
 #include "ast/card.hpp"
 #include "cards/card_reader.hpp"
+#include "diag/limits.hpp"
 #include "sema/model.hpp"
 
 #include <map>
@@ -18,6 +19,6 @@ struct DeckSubprograms {
 };
 
 Model build_model(const cards::Deck& deck, const std::vector<ast::Card>& cards,
-                  const DeckSubprograms& subprograms, diag::Sink& sink);
+                  const diag::Limits& limits, const DeckSubprograms& subprograms, diag::Sink& sink);
 
 } // namespace csmp::sema

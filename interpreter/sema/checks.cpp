@@ -273,14 +273,19 @@ class Checker {
                       "use an integrator or memory block to break the loop");
             return;
         }
+        // A loop through thousands of statements is named by its first few: the rest are
+        // counted, so the message stays readable.
+        constexpr std::size_t kShown = 10;
         std::string names;
-        for (auto i : loop)
-            names += (names.empty() ? "" : ", ") + sec.statements[i].outputs.front();
+        for (std::size_t k = 0; k < loop.size() && k < kShown; ++k)
+            names += (names.empty() ? "" : ", ") + sec.statements[loop[k]].outputs.front();
+        if (loop.size() > kShown)
+            names += ", ... and " + std::to_string(loop.size() - kShown) + " more";
         error(first.loc, first.card,
               "algebraic loop in " + std::string(section_name(sec.kind)) + ": " + names +
                   " (SIMULATION INVOLVES AN ALGEBRAIC LOOP CONTAINING THE FOLLOWING ELEMENTS)");
-        for (auto i : loop) {
-            const Statement& st = sec.statements[i];
+        for (std::size_t k = 0; k < loop.size() && k < kShown; ++k) {
+            const Statement& st = sec.statements[loop[k]];
             sink_.note(st.loc, st.outputs.front() + " is computed here", st.card);
         }
     }

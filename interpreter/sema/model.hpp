@@ -156,6 +156,9 @@ struct Model {
     // Cards that did not parse. Their names are unknown, so checks that would only repeat the
     // damage (undefined names, missing FINTIM, ...) are held back until they parse.
     std::size_t unparsed_cards = 0;
+    // A budget of diag::Limits was spent while building (macros, arrays): the model is cut
+    // short, so later stages would only report the consequences; translation stops here.
+    bool over_budget = false;
 
     Section& section(SectionKind k) { return sections[static_cast<std::size_t>(k)]; }
     [[nodiscard]] const Section& section(SectionKind k) const {

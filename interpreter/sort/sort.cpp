@@ -69,6 +69,10 @@ class Sorter {
     }
 
     void record_loop(std::size_t from) {
+        // Each loop is reported; past this many, more are only the same mistake again, and
+        // recording each (a copy of the stack) could cost time and memory quadratic in the deck.
+        constexpr std::size_t kMaxLoops = 100;
+        if (result_.loops.size() >= kMaxLoops) return;
         auto it = std::find(stack_.begin(), stack_.end(), from);
         std::vector<std::size_t> loop(it, stack_.end());
         std::set<std::size_t> key(loop.begin(), loop.end());

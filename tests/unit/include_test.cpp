@@ -15,8 +15,9 @@ using csmp::cards::expand_includes;
 
 // An in-memory file system for the reader.
 csmp::cards::FileReader files(std::map<std::string, std::string> fs) {
-    return [fs](const std::string& p) -> std::optional<std::string> {
+    return [fs](const std::string& p, std::string& why) -> std::optional<std::string> {
         auto it = fs.find(p);
+        why = "No such file or directory";
         if (it == fs.end()) return std::nullopt;
         return it->second;
     };

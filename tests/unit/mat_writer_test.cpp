@@ -12,6 +12,7 @@ TEST(MatWriter, EveryRunIsAStructOfColumnsThatReadsBack) {
     const auto path = std::filesystem::temp_directory_path() /
                       ("csmp_mat_" + std::to_string(::getpid()) + ".mat");
     csmp::output::MatWriter w(path.string());
+    ASSERT_TRUE(w.open()) << w.error();
     for (int run = 1; run <= 2; ++run) {
         csmp::output::RunHeader h;
         h.run = run;
@@ -23,7 +24,7 @@ TEST(MatWriter, EveryRunIsAStructOfColumnsThatReadsBack) {
             w.row(0.5 * k, {run * 10.0 + k, -1.0 * k, 100.0 + k}, {});
         w.end_run({});
     }
-    ASSERT_EQ(w.finish(), "");
+    ASSERT_TRUE(w.close()) << w.error();
 
     mat_t* mat = Mat_Open(path.string().c_str(), MAT_ACC_RDONLY);
     ASSERT_NE(mat, nullptr);
@@ -57,7 +58,10 @@ TEST(MatWriter, EveryRunIsAStructOfColumnsThatReadsBack) {
 
 TEST(MatWriter, AFileThatCannotBeCreatedIsReported) {
     csmp::output::MatWriter w("/nonexistent/dir/x.mat");
-    EXPECT_NE(w.finish(), "");
+    EXPECT_FALSE(w.open());
+    EXPECT_NE(w.error().find("cannot write '/nonexistent/dir/x.mat': No such file"),
+              std::string::npos)
+        << w.error();
 }
 
 } // namespace

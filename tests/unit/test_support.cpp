@@ -129,6 +129,27 @@ CliResult run_cli(const std::string& args, const std::string& deck,
     return r;
 }
 
+CliResult run_shell(const std::string& script, const std::string& deck,
+                    const std::vector<std::string>& files) {
+    static int serial = 0;
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("csmp_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++serial));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "d.csmp") << deck;
+    std::ofstream(dir / "script.sh") << script;
+    const std::string cmd =
+        "cd '" + dir.string() + "' && CSMP='" CSMP_BINARY "' bash script.sh > out 2> err";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file((dir / "out").string());
+    r.err = read_file((dir / "err").string());
+    for (const auto& f : files)
+        r.files[f] = std::filesystem::exists(dir / f) ? read_file((dir / f).string()) : "";
+    std::filesystem::remove_all(dir);
+    return r;
+}
+
 std::string read_file(const std::string& path) {
 
     std::ifstream in(path, std::ios::binary);

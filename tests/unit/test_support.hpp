@@ -59,6 +59,11 @@ struct CliResult {
 };
 CliResult run_cli(const std::string& args, const std::string& deck,
                   const std::vector<std::string>& files = {});
+// A bash `script` run in a fresh working folder holding `deck` as d.csmp, with $CSMP the csmp
+// binary (for pipes, redirections and signals run_cli cannot express). `code` is the script's
+// exit status; out and err what it wrote on stdout and stderr; `files` are read back.
+CliResult run_shell(const std::string& script, const std::string& deck,
+                    const std::vector<std::string>& files = {});
 
 // Reads a whole file; throws std::runtime_error when it cannot.
 std::string read_file(const std::string& path);
