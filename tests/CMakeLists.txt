@@ -24,3 +24,14 @@ endforeach()
 
 # The F/A-18 gain schedules, three ways (tests/fa18).
 add_subdirectory(fa18)
+
+# Every finding of the fuzzer (tests/fuzz/regressions) replayed through the fuzz target's code
+# with an ordinary main: each must end, cleanly, within the time-out (a hang was a finding).
+if(NOT CSMP_FUZZ)
+  add_executable(fuzz_replay fuzz/fuzz_deck.cpp fuzz/replay_main.cpp
+                             ${CMAKE_SOURCE_DIR}/interpreter/cli/bundled_modules.cpp)
+  target_link_libraries(fuzz_replay PRIVATE csmp_core fa18_schedules)
+  file(GLOB CSMP_FUZZ_REGRESSIONS CONFIGURE_DEPENDS fuzz/regressions/*)
+  add_test(NAME fuzz_regressions COMMAND fuzz_replay ${CSMP_FUZZ_REGRESSIONS})
+  set_tests_properties(fuzz_regressions PROPERTIES TIMEOUT 120)
+endif()

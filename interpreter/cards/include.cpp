@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <set>
 
 namespace csmp::cards {
 
@@ -62,7 +64,7 @@ struct Line {
 
 class Expander {
   public:
-    explicit Expander(const FileReader& read) : read_(read) {}
+    Expander(const FileReader& read, std::size_t max_cards) : read_(read), max_cards_(max_cards) {}
 
     // The lines of `file`: `whole` for the top deck; an included deck gives its model part
     // (up to its first END) into `out` and its subprograms into `tail_`.
@@ -120,20 +122,33 @@ class Expander {
         path.erase(0, path.find_first_not_of(" \t'\""));
         path.erase(path.find_last_not_of(" \t'\"") + 1);
         const int col = static_cast<int>(l.find_first_not_of(" \t")) + 1;
+        // A card of a file included many times fails the same way each time: reported once.
         auto fail = [&](const std::string& why) {
-            errors_.push_back({line_in_output, col, why, l.substr(0, 72)});
+            if (reported_.insert(file + '\n' + why + '\n' + l).second)
+                errors_.push_back({line_in_output, col, why, l.substr(0, 72)});
         };
         if (path.empty()) {
             fail("INCLUDE needs a file name");
             return;
         }
-        const std::string full = path[0] == '/' ? path : directory_of(file) + path;
+        // `lib/../lib/m.csmp` is `lib/m.csmp`: a cycle is found whatever the spelling.
+        const std::string full =
+            std::filesystem::path(path[0] == '/' ? path : directory_of(file) + path)
+                .lexically_normal()
+                .string();
         if (std::find(stack.begin(), stack.end(), full) != stack.end()) {
             fail("INCLUDE " + path + " includes itself");
             return;
         }
         if (static_cast<int>(stack.size()) >= kMaxIncludeDepth) {
             fail("INCLUDE nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
+            return;
+        }
+        if (out.size() + tail_.size() > max_cards_) {
+            if (!over_budget_)
+                fail("INCLUDE: the deck with its included files passes " +
+                     std::to_string(max_cards_) + " cards");
+            over_budget_ = true;
             return;
         }
         std::string why = "no files can be read here";
@@ -160,15 +175,18 @@ class Expander {
     }
 
     const FileReader& read_;
+    std::size_t max_cards_;
+    bool over_budget_ = false;
+    std::set<std::string> reported_; // file, message and card of each error reported
 };
 
 } // namespace
 
 Expanded expand_includes(const std::string& source, const std::string& file, const FileReader& read,
-                         diag::Sink& sink) {
-    Expander ex(read);
+                         diag::Sink& sink, std::size_t max_cards) {
+    Expander ex(read, max_cards);
     std::vector<Line> lines;
-    std::vector<std::string> stack{file};
+    std::vector<std::string> stack{std::filesystem::path(file).lexically_normal().string()};
     ex.expand(source, file, true, lines, stack);
     Expanded out;
     out.directives = ex.directives_;

@@ -36,9 +36,10 @@ struct Expanded {
 using FileReader =
     std::function<std::optional<std::string>(const std::string& path, std::string& why)>;
 
-// Expands INCLUDE cards (at most 8 deep) and collects `*CSMP` directives. Errors (a missing
-// file, an INCLUDE cycle) are reported into `sink` at the INCLUDE card.
+// Expands INCLUDE cards (at most 8 deep, at most `max_cards` cards in all) and collects `*CSMP`
+// directives. Errors (a missing file, an INCLUDE cycle, the budget) are reported into `sink`
+// at the INCLUDE card.
 Expanded expand_includes(const std::string& source, const std::string& file, const FileReader& read,
-                         diag::Sink& sink);
+                         diag::Sink& sink, std::size_t max_cards = 1'000'000);
 
 } // namespace csmp::cards

@@ -456,8 +456,12 @@ int main(int argc, char** argv) {
     if (*run) return run_command(deck, how, files);
 
     how.show_notes = static_cast<bool>(*check);
-    if (*check) return check_command(deck, how);
-
-    if (*fn) return fn_command(deck, how, fn_name, fn_args);
-    return sort_command(deck, how);
+    int code = *check ? check_command(deck, how)
+               : *fn  ? fn_command(deck, how, fn_name, fn_args)
+                      : sort_command(deck, how);
+    if (auto why = csmp::io::stream_error(stdout, "standard output"); !why.empty()) {
+        std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
+        code = kIoError;
+    }
+    return code;
 }

@@ -14,6 +14,9 @@ struct Limits {
     // Structure statements made by expanding MACRO calls, over the whole deck (a macro calling
     // another twice, 30 deep, would otherwise make 2^30 statements).
     std::size_t macro_statements = 100'000;
+    // Cards of a deck with its INCLUDEd files spliced in (a file that INCLUDEs another four
+    // times, 8 deep, would otherwise make 65,536 copies).
+    std::size_t included_cards = 1'000'000;
     // Elements of one array (STORAGE, the array integrator, DIMENSION in a subprogram), and of
     // all of a deck's arrays together: every element is a named variable of the sort.
     std::size_t array_elements = 100'000;

@@ -75,6 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.native = csmp::cli::bundled_module;
     options.set = {};
     options.limits.macro_statements = 20'000;
+    options.limits.included_cards = 20'000;
     options.limits.array_elements = 2'000;
     options.limits.total_array_elements = 20'000;
     options.limits.slots = 1'000'000;

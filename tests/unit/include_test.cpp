@@ -122,3 +122,37 @@ TEST(Include, NativeDirectiveReplacesTheDecksFunctionsUnlessFortran) {
 }
 
 } // namespace
+
+namespace {
+
+// A file that INCLUDEs the next one four times, eight deep, would splice 4^8 copies: the
+// expansion stops at the budget with one error, quickly.
+TEST(Include, RepeatedIncludesSpendTheCardBudget) {
+    std::map<std::string, std::string> fs;
+    for (int level = 0; level < 8; ++level) {
+        const std::string next = "l" + std::to_string(level + 1) + ".csmp";
+        fs["l" + std::to_string(level) + ".csmp"] = "INCLUDE " + next + "\nINCLUDE " + next +
+                                                    "\nINCLUDE " + next + "\nINCLUDE " + next +
+                                                    "\n";
+    }
+    fs["l8.csmp"] = "      Y = 1.0\n";
+    csmp::diag::Sink sink("top.csmp");
+    expand_includes("INCLUDE l0.csmp\nEND\n", "top.csmp", files(fs), sink, 1'000);
+    const std::string all = csmp::diag::format_all(sink);
+    // The budget, and the depth limit once for the card that passes it.
+    EXPECT_EQ(sink.error_count(), 2u) << all;
+    EXPECT_NE(all.find("INCLUDE nested more than 8 deep"), std::string::npos) << all;
+    EXPECT_NE(all.find("INCLUDE: the deck with its included files passes 1000 cards"),
+              std::string::npos)
+        << all;
+}
+
+TEST(Include, ACycleIsFoundWhateverThePathsSpelling) {
+    csmp::diag::Sink sink("top.csmp");
+    expand_includes("INCLUDE lib/a.csmp\nEND\n", "top.csmp",
+                    files({{"lib/a.csmp", "INCLUDE ../lib/./a.csmp\n"}}), sink);
+    const std::string all = csmp::diag::format_all(sink);
+    EXPECT_NE(all.find("INCLUDE ../lib/./a.csmp includes itself"), std::string::npos) << all;
+}
+
+} // namespace

@@ -41,6 +41,9 @@ TEST(OutputSafety, AFullDiskUnderStdoutEndsTheRunWithExit74) {
     auto r = run_shell("\"$CSMP\" run d.csmp > /dev/full", kShort);
     EXPECT_EQ(r.code, 74) << r.err;
     EXPECT_TRUE(has(r.err, "cannot write standard output: No space left on device")) << r.err;
+    auto sort = run_shell("\"$CSMP\" sort d.csmp > /dev/full", kShort);
+    EXPECT_EQ(sort.code, 74) << sort.err;
+    EXPECT_TRUE(has(sort.err, "cannot write standard output: No space left on device")) << sort.err;
 }
 
 TEST(OutputSafety, AClosedPipeEndsTheRunWithExit74) {
@@ -141,6 +144,8 @@ long max_rss_kb(const std::string& deck_path, const std::string& mat) {
     const pid_t pid = ::fork();
     if (pid == 0) {
         if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
+        // Under the sanitizers, freed memory waits in ASan's quarantine and would count.
+        ::setenv("ASAN_OPTIONS", "quarantine_size_mb=0:detect_leaks=0", 1);
         ::execl(CSMP_BINARY, CSMP_BINARY, "run", "--mat", mat.c_str(), deck_path.c_str(),
                 static_cast<char*>(nullptr));
         _exit(127);
@@ -156,8 +161,8 @@ TEST(OutputSafety, MatMemoryDoesNotGrowWithTheRun) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("csmp_matmem_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    // Eight columns of 8 bytes: 400,000 rows are 25.6 MB that a writer holding its rows would
-    // keep (and more, as vectors grow); 4,000 rows are 0.26 MB.
+    // Eight columns of 8 bytes: 200,000 rows are 12.8 MB that a writer holding its rows would
+    // keep (and up to twice that, as vectors grow); 2,000 rows are 0.13 MB.
     auto deck = [&](long rows) {
         const auto path = dir / ("d" + std::to_string(rows) + ".csmp");
         std::ofstream(path) << "      X = INTGRL(1.0, -X)\n      A = X+1.0\n      B = X+2.0\n"
@@ -167,10 +172,10 @@ TEST(OutputSafety, MatMemoryDoesNotGrowWithTheRun) {
                             << "END\nSTOP\n";
         return path.string();
     };
-    const long small = max_rss_kb(deck(4000), (dir / "s.mat").string());
-    const long large = max_rss_kb(deck(400000), (dir / "l.mat").string());
-    EXPECT_EQ(std::filesystem::file_size(dir / "l.mat") > 400000u * 8 * 8, true);
-    EXPECT_LT(large - small, 8 * 1024) << "small " << small << " kB, large " << large << " kB";
+    const long small = max_rss_kb(deck(2000), (dir / "s.mat").string());
+    const long large = max_rss_kb(deck(200000), (dir / "l.mat").string());
+    EXPECT_GT(std::filesystem::file_size(dir / "l.mat"), 200000u * 8 * 8);
+    EXPECT_LT(large - small, 6 * 1024) << "small " << small << " kB, large " << large << " kB";
     std::filesystem::remove_all(dir);
 }
 
