@@ -13,7 +13,7 @@ namespace csmp::diag {
 struct Limits {
     // Structure statements made by expanding MACRO calls, over the whole deck (a macro calling
     // another twice, 30 deep, would otherwise make 2^30 statements).
-    std::size_t macro_statements = 100'000;
+    std::size_t macro_statements = 25'000;
     // Cards of a deck with its INCLUDEd files spliced in (a file that INCLUDEs another four
     // times, 8 deep, would otherwise make 65,536 copies).
     std::size_t included_cards = 1'000'000;

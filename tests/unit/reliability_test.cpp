@@ -87,7 +87,7 @@ TEST(Reliability, MacrosDoublingThirtyDeepSpendTheExpansionBudget) {
     }
     auto r = run_cli("run", deck + "      Z = M30(1.0)\n" + kRun);
     EXPECT_EQ(r.code, 65);
-    EXPECT_TRUE(has(r.err, "passes 100000 statements made by macro calls in this deck")) << r.err;
+    EXPECT_TRUE(has(r.err, "passes 25000 statements made by macro calls in this deck")) << r.err;
     // One error, not the consequences of a model cut short.
     EXPECT_TRUE(has(r.err, "csmp: 1 error;")) << r.err;
 }
