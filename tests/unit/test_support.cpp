@@ -111,22 +111,7 @@ std::string captured_stdout(const std::function<void()>& fn) {
 
 CliResult run_cli(const std::string& args, const std::string& deck,
                   const std::vector<std::string>& files) {
-    static int serial = 0;
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("csmp_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++serial));
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "d.csmp") << deck;
-    const std::string cmd =
-        "cd '" + dir.string() + "' && '" CSMP_BINARY "' " + args + " d.csmp > out 2> err";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file((dir / "out").string());
-    r.err = read_file((dir / "err").string());
-    for (const auto& f : files)
-        r.files[f] = std::filesystem::exists(dir / f) ? read_file((dir / f).string()) : "";
-    std::filesystem::remove_all(dir);
-    return r;
+    return run_shell("\"$CSMP\" " + args + " d.csmp", deck, files);
 }
 
 CliResult run_shell(const std::string& script, const std::string& deck,
