@@ -97,6 +97,8 @@ std::string resolve_timing(const std::map<std::string, double>& cards, const Met
     return "";
 }
 
+namespace {
+// "" or why a run with this timing is refused: more output rows, or fixed steps, than `limit`.
 std::string check_budget(const Timing& t, const Method& m, double limit) {
     // Computed in double: FINTIM/DELT of 1e300 must not overflow an integer step count.
     const double rows = t.fintim / std::min(t.prdel, t.outdel);
@@ -111,6 +113,7 @@ std::string check_budget(const Timing& t, const Method& m, double limit) {
                            steps, t.fintim, t.delt, limit);
     return "";
 }
+} // namespace
 
 std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
                                  const std::map<std::string, double>& overrides,

@@ -52,7 +52,4 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
                                  const std::map<std::string, double>& overrides = {},
                                  const diag::Limits& limits = {});
 
-// "" or why a run with this timing is refused: more output rows, or fixed steps, than `limit`.
-std::string check_budget(const Timing& t, const Method& m, double limit);
-
 } // namespace csmp::run

@@ -36,22 +36,27 @@ double table_lookup(const lower::TableSite& site, double x, Machine& m, bool com
     }
     return y;
 }
-// A backward jump from `pc` to `target` repeats the instructions between them: charged to the
-// pass's loop budget. False (the runaway recorded) when the budget is spent.
-[[gnu::noinline]] bool out_of_budget(const lower::Program& p, std::size_t pc, Machine& m) {
+// A budget spent: the runaway is recorded (its caller is this program until a CallDeck above
+// it says otherwise).
+[[gnu::noinline]] void out_of_budget(const lower::Program& p, std::size_t pc, Machine& m) {
     m.runaway = m.runaway_caller = &p;
     m.runaway_pc = m.runaway_caller_pc = static_cast<std::uint32_t>(pc);
+}
+
+// Jumps from `pc` to instruction `target`: pc becomes the value the loop's ++pc turns into
+// target (in size_t: a jump to 0 wraps to SIZE_MAX and back to 0; in the 32-bit operand type it
+// left the program). A backward jump repeats the instructions between them and charges them
+// to the pass's loop budget; false (the runaway recorded) when that budget is spent.
+inline bool jump(const lower::Program& p, std::size_t& pc, std::uint32_t target, Machine& m) {
+    if (target <= pc) {
+        m.budget -= static_cast<std::int64_t>(pc - target + 1);
+        if (m.budget < 0) {
+            out_of_budget(p, pc, m);
+            return false;
+        }
+    }
+    pc = static_cast<std::size_t>(target) - 1;
     return true;
-}
-// The pc that the loop's ++pc turns into `target`. In size_t: a jump to instruction 0 wraps
-// to SIZE_MAX and back to 0 (in the 32-bit operand type it would leave the program).
-constexpr std::size_t jump_to(std::uint32_t target) {
-    return static_cast<std::size_t>(target) - 1;
-}
-inline bool charge(const lower::Program& p, std::size_t pc, std::size_t target, Machine& m) {
-    if (target > pc) return false;
-    m.budget -= static_cast<std::int64_t>(pc - target + 1);
-    return m.budget < 0 && out_of_budget(p, pc, m);
 }
 
 } // namespace
@@ -127,28 +132,20 @@ void execute(const lower::Program& p, Machine& m) {
         case Op::Not: v[i.a] = v[i.b] == 0.0 ? 1.0 : 0.0; break;
         case Op::Trunc: v[i.a] = std::trunc(v[i.b]); break;
         case Op::Jump:
-            if (charge(p, pc, i.b, m)) return;
-            pc = jump_to(i.b);
+            if (!jump(p, pc, i.b, m)) return;
             break;
         case Op::JumpIfFalse:
-            if (v[i.a] == 0.0) {
-                if (charge(p, pc, i.b, m)) return;
-                pc = jump_to(i.b);
-            }
+            if (v[i.a] == 0.0 && !jump(p, pc, i.b, m)) return;
             break;
         case Op::ArithIf: {
             const double x = v[i.a];
-            const std::uint32_t target = p.jumps[i.b + (x < 0.0 ? 0 : x == 0.0 ? 1 : 2)];
-            if (charge(p, pc, target, m)) return;
-            pc = jump_to(target);
+            if (!jump(p, pc, p.jumps[i.b + (x < 0.0 ? 0 : x == 0.0 ? 1 : 2)], m)) return;
             break;
         }
         case Op::ComputedGoto: {
             const double k = std::trunc(v[i.a]);
             if (k >= 1 && k <= i.n) {
-                const std::uint32_t target = p.jumps[i.b + static_cast<std::size_t>(k) - 1];
-                if (charge(p, pc, target, m)) return;
-                pc = jump_to(target);
+                if (!jump(p, pc, p.jumps[i.b + static_cast<std::size_t>(k) - 1], m)) return;
             }
             break;
         }
@@ -219,7 +216,7 @@ void execute(const lower::Program& p, Machine& m) {
                 m.failed_loop = static_cast<int>(i.c);
                 m.failed_program = &p;
             } else {
-                pc = jump_to(loop.start); // the loop's first statement next
+                if (!jump(p, pc, loop.start, m)) return; // the loop's first statement next
             }
             break;
         }
