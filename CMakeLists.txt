@@ -15,6 +15,35 @@ endif()
 option(CSMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CSMP_BUILD_TESTS "Build the test suite" ON)
 
+if(EMSCRIPTEN)
+  # The WebAssembly build (tools/build-web, emcmake): no CLI, matio, tests or fuzzing. Debian's
+  # header-only Boost, fmt (FMT_HEADER_ONLY) and nlohmann json are seen through symlinks in the
+  # build tree, never /usr/include itself (its glibc headers would shadow emscripten's libc).
+  set(CSMP_BUILD_TESTS OFF)
+  set(CSMP_WEB_INCLUDE ${CMAKE_BINARY_DIR}/host-include)
+  file(MAKE_DIRECTORY ${CSMP_WEB_INCLUDE})
+  foreach(dir boost fmt nlohmann)
+    if(NOT EXISTS /usr/include/${dir})
+      message(FATAL_ERROR "/usr/include/${dir} is missing (tools/setup --web installs it)")
+    endif()
+    file(CREATE_LINK /usr/include/${dir} ${CSMP_WEB_INCLUDE}/${dir} SYMBOLIC)
+  endforeach()
+  foreach(target Boost::boost fmt::fmt nlohmann_json::nlohmann_json)
+    add_library(${target} INTERFACE IMPORTED)
+    target_include_directories(${target} INTERFACE ${CSMP_WEB_INCLUDE})
+  endforeach()
+  target_compile_definitions(fmt::fmt INTERFACE FMT_HEADER_ONLY)
+  # Spirit X3 reports expectation failures by throwing, and csmp catches its own errors: C++
+  # exceptions on (emscripten's default aborts at the first throw): wasm's own exceptions
+  # (Chrome 95, Firefox 100, Safari 15.2, node 17), a module 16% smaller and runs 25% faster
+  # than with -fexceptions, emulated through JS calls, which any browser runs.
+  set(CSMP_WEB_EXCEPTIONS -fwasm-exceptions CACHE STRING "-fwasm-exceptions or -fexceptions")
+  add_compile_options(${CSMP_WEB_EXCEPTIONS})
+  add_link_options(${CSMP_WEB_EXCEPTIONS})
+  # emcc's JS optimizer needs Debian's acorn (node-acorn), which a node not from Debian (e.g.
+  # NodeSource's) finds only through NODE_PATH.
+  set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
+else()
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -22,9 +51,11 @@ find_package(PkgConfig REQUIRED)
 # Debian's libmatio-dev: the tests read csmp's --mat files back with it (csmp writes MAT v5
 # itself, so the program does not load matio and HDF5 at start-up).
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+endif()
 
 # SUNDIALS CVODE (METHOD STIFF, CVADAMS): Debian 12's libsundials-dev 6.4 names its targets
-# SUNDIALS::cvode_shared, ...; SUNDIALS 7 names them SUNDIALS::cvode, ...
+# SUNDIALS::cvode_shared, ...; SUNDIALS 7 names them SUNDIALS::cvode, ...; the static build of
+# Debian's source for WebAssembly (tools/build-web) SUNDIALS::cvode_static, ...
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 set(CSMP_SUNDIALS_LIBS)
 foreach(part cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
@@ -32,6 +63,8 @@ foreach(part cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoi
     list(APPEND CSMP_SUNDIALS_LIBS SUNDIALS::${part})
   elseif(TARGET SUNDIALS::${part}_shared)
     list(APPEND CSMP_SUNDIALS_LIBS SUNDIALS::${part}_shared)
+  elseif(TARGET SUNDIALS::${part}_static)
+    list(APPEND CSMP_SUNDIALS_LIBS SUNDIALS::${part}_static)
   else()
     message(FATAL_ERROR "SUNDIALS has no ${part} library (tools/setup installs libsundials-dev)")
   endif()
@@ -54,7 +87,7 @@ file(GLOB CSMP_CORE_SOURCES CONFIGURE_DEPENDS
   interpreter/cards/*.cpp interpreter/diag/*.cpp interpreter/ast/*.cpp interpreter/parse/*.cpp
   interpreter/sema/*.cpp interpreter/sort/*.cpp interpreter/lower/*.cpp interpreter/run/*.cpp
   interpreter/output/*.cpp interpreter/pipeline/*.cpp interpreter/fortran/*.cpp interpreter/io/*.cpp
-  stdlib/*.cpp)
+  interpreter/explain/*.cpp stdlib/*.cpp)
 
 add_library(csmp_core STATIC ${CSMP_CORE_SOURCES})
 target_include_directories(csmp_core PUBLIC interpreter ${CMAKE_SOURCE_DIR})
@@ -66,8 +99,27 @@ target_compile_definitions(csmp_core PUBLIC CSMP_VERSION="${PROJECT_VERSION}")
 # The F/A-18 model's native gain schedules (models/fa18/schedules), bundled into csmp.
 add_subdirectory(models/fa18/schedules)
 
-add_executable(csmp interpreter/cli/main.cpp interpreter/cli/bundled_modules.cpp)
-target_link_libraries(csmp PRIVATE csmp_core fa18_schedules CLI11::CLI11)
+# The library API (interpreter/api/csmp.hpp): what the CLI, the browser build and the Python
+# module call. It adds the bundled native modules and the writers a host asks for.
+file(GLOB CSMP_API_SOURCES CONFIGURE_DEPENDS interpreter/api/*.cpp)
+add_library(csmp_api STATIC ${CSMP_API_SOURCES})
+target_link_libraries(csmp_api PUBLIC csmp_core fa18_schedules)
+
+if(EMSCRIPTEN)
+  # csmp.js + csmp.wasm (web/wasm/README.md): the library API for the page's worker and node.
+  # --bind is 3.1.6's spelling of -lembind, TOTAL_STACK of STACK_SIZE (the recursive-descent
+  # parser and the sort recurse); node reads the .wasm from disk (cmake/csmp_web_pre.js).
+  add_executable(csmp_web web/wasm/bindings.cpp)
+  target_link_libraries(csmp_web PRIVATE csmp_api nlohmann_json::nlohmann_json)
+  set_target_properties(csmp_web PROPERTIES OUTPUT_NAME csmp)
+  target_link_options(csmp_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_NAME=createCsmp
+    -sENVIRONMENT=web,worker,node -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=16MB
+    -sINITIAL_MEMORY=32MB --pre-js ${CMAKE_SOURCE_DIR}/cmake/csmp_web_pre.js)
+  set_property(TARGET csmp_web APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/csmp_web_pre.js)
+else()
+add_executable(csmp interpreter/cli/main.cpp)
+target_link_libraries(csmp PRIVATE csmp_api CLI11::CLI11)
+endif()
 
 
 if(CSMP_BUILD_TESTS)
@@ -76,8 +128,8 @@ if(CSMP_BUILD_TESTS)
 endif()
 
 if(CSMP_FUZZ)
-  add_executable(fuzz_deck tests/fuzz/fuzz_deck.cpp interpreter/cli/bundled_modules.cpp)
-  target_link_libraries(fuzz_deck PRIVATE csmp_core fa18_schedules)
+  add_executable(fuzz_deck tests/fuzz/fuzz_deck.cpp)
+  target_link_libraries(fuzz_deck PRIVATE csmp_api)
   target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
 endif()
 

@@ -4,7 +4,9 @@
 #include "stdlib/registry.hpp"
 
 #include <cctype>
+#ifndef __EMSCRIPTEN__
 #include <dlfcn.h>
+#endif
 
 namespace csmp::stdlib {
 
@@ -32,6 +34,11 @@ std::vector<std::string> register_module(csmp_module_init_fn init) {
 }
 
 std::string load_module(const std::string& path) {
+#ifdef __EMSCRIPTEN__
+    // The WebAssembly build: emscripten's dlopen, without its dynamic-linking support, aborts
+    // the whole module. The bundled modules (register_module) are linked in.
+    return "native modules cannot be loaded in the browser (" + path + ")";
+#else
     // The module stays loaded for the life of the process: its functions are in the registry.
     // A name without a slash would be searched for in the system's library path, not here:
     // `--load notlib.so` means the file in this folder, as every other file argument does.
@@ -45,6 +52,7 @@ std::string load_module(const std::string& path) {
     if (!init) return "no " CSMP_MODULE_INIT_SYMBOL " in " + path;
     init(register_from_module);
     return "";
+#endif
 }
 
 } // namespace csmp::stdlib

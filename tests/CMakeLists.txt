@@ -11,7 +11,7 @@ foreach(src ${CSMP_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} unit/test_support.cpp)
   target_include_directories(${name} PRIVATE unit)
-  target_link_libraries(${name} PRIVATE csmp_core GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE csmp_api GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE CSMP_DECKS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/decks"
                                              CSMP_BINARY="$<TARGET_FILE:csmp>"
                                              CSMP_EXAMPLE_MODULE="$<TARGET_FILE:csmp_example_module>")
@@ -28,10 +28,31 @@ add_subdirectory(fa18)
 # Every finding of the fuzzer (tests/fuzz/regressions) replayed through the fuzz target's code
 # with an ordinary main: each must end, cleanly, within the time-out (a hang was a finding).
 if(NOT CSMP_FUZZ)
-  add_executable(fuzz_replay fuzz/fuzz_deck.cpp fuzz/replay_main.cpp
-                             ${CMAKE_SOURCE_DIR}/interpreter/cli/bundled_modules.cpp)
-  target_link_libraries(fuzz_replay PRIVATE csmp_core fa18_schedules)
+  add_executable(fuzz_replay fuzz/fuzz_deck.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_replay PRIVATE csmp_api)
   file(GLOB CSMP_FUZZ_REGRESSIONS CONFIGURE_DEPENDS fuzz/regressions/*)
   add_test(NAME fuzz_regressions COMMAND fuzz_replay ${CSMP_FUZZ_REGRESSIONS})
   set_tests_properties(fuzz_regressions PROPERTIES TIMEOUT 120)
+endif()
+
+# The browser build (tools/build-web makes CSMP_WEB_SITE): the wasm module against the CLI on
+# every deck, the page's own logic, and the page in Debian's headless Chromium. Each exits 77
+# (skipped) when there is no wasm build, no web/node_modules or no Chromium.
+set(CSMP_WEB_SITE ${CMAKE_SOURCE_DIR}/build-web/site CACHE PATH "the built site (tools/build-web)")
+find_program(CSMP_NODE node)
+if(CSMP_NODE)
+  add_test(NAME wasm_matches_cli
+           COMMAND ${CSMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/compare_with_cli.mjs
+                   ${CSMP_WEB_SITE} $<TARGET_FILE:csmp>)
+  add_test(NAME web_page_in_chromium
+           COMMAND ${CSMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.mjs ${CSMP_WEB_SITE}
+                   --no-screenshots)
+  set_tests_properties(wasm_matches_cli web_page_in_chromium
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # Chromium wants both cores to itself; the timings it prints are then meaningful.
+  set_tests_properties(web_page_in_chromium PROPERTIES RUN_SERIAL TRUE)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules)
+    add_test(NAME web_page_logic COMMAND ${CSMP_NODE}
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
+  endif()
 endif()

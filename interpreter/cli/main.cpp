@@ -1,21 +1,10 @@
 // csmp: the command line. Exit codes follow sysexits (decisions.md D11):
 //   0 ok, 64 usage, 65 model error (nothing ran), 70 runtime failure (output so far kept),
 //   74 I/O error.
-#include "cli/bundled_modules.hpp"
-#include "diag/diagnostics.hpp"
+#include "api/csmp.hpp"
+#include "api/explain.hpp"
 #include "io/files.hpp"
-#include "output/csv_writer.hpp"
-#include "output/gnuplot_writer.hpp"
-#include "output/mat_writer.hpp"
 #include "output/number_format.hpp"
-#include "output/print_table.hpp"
-#include "output/printer_plot.hpp"
-#include "output/progress.hpp"
-#include "pipeline/pipeline.hpp"
-#include "run/simulation.hpp"
-#include "run/vm.hpp"
-#include "stdlib/native_loader.hpp"
-#include "stdlib/registry.hpp"
 
 #include <atomic>
 #include <cctype>
@@ -31,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 namespace {
@@ -71,37 +61,31 @@ void install_signal_handlers() {
     std::signal(SIGPIPE, SIG_IGN);
 }
 
-// Reads and translates a deck, printing every diagnostic; nullptr (with `code` set) on failure.
-std::unique_ptr<csmp::pipeline::Translation> load(const std::string& path, const Loading& how,
-                                                  int& code) {
+// Reads and translates a deck, printing every diagnostic; nothing (with `code` set) on failure.
+std::optional<csmp::Model> load(const std::string& path, const Loading& how, int& code) {
     std::string why;
     const auto text = csmp::io::read_text_file(path, why);
     if (!text) {
         std::fprintf(stderr, "csmp: error: cannot read deck '%s': %s\n", path.c_str(), why.c_str());
         code = kIoError;
-        return nullptr;
+        return std::nullopt;
     }
-    csmp::pipeline::Options options;
-    options.read = csmp::io::read_text_file;
+    csmp::TranslateOptions options;
+    options.read_disk = true;
     options.fortran = how.fortran;
     options.set = how.set;
     options.limits = how.limits;
-    options.native = csmp::cli::bundled_module;
-    auto t = csmp::pipeline::translate(*text, path, options);
+    auto model = csmp::Model::translate(*text, path, options);
     // Notes (which FUNCTION is used, ...) are for `csmp check`; runs show warnings and errors.
-    for (const auto& d : t->sink.all()) {
-        if (d.severity == csmp::diag::Severity::Note && !how.show_notes && t->ok) continue;
-        std::fputs(csmp::diag::format(d, t->sink.origin(d.loc.line)).c_str(), stderr);
-    }
-    std::fputs(csmp::diag::dropped_line(t->sink).c_str(), stderr);
-    if (!t->ok) {
+    std::fputs(model.messages_text(how.show_notes || !model.ok()).c_str(), stderr);
+    if (!model.ok()) {
         std::fprintf(stderr,
                      "csmp: %zu error%s; the deck was not run (PROBLEM CANNOT BE EXECUTED)\n",
-                     t->sink.error_count(), t->sink.error_count() == 1 ? "" : "s");
+                     model.error_count(), model.error_count() == 1 ? "" : "s");
         code = kModelError;
-        return nullptr;
+        return std::nullopt;
     }
-    return t;
+    return model;
 }
 
 // What `csmp run` writes besides the listing.
@@ -111,165 +95,59 @@ struct RunFiles {
     bool stats = false;
 };
 
-// A result file's writer, its AtomicFile opened; nullptr (reported) when it cannot be made.
-std::unique_ptr<csmp::io::AtomicFile> result_file(const std::string& path) {
-    auto f = std::make_unique<csmp::io::AtomicFile>(path);
-    if (!f->open()) {
-        std::fprintf(stderr, "csmp: error: %s\n", f->error().c_str());
-        return nullptr;
-    }
-    return f;
-}
-
-std::string stats_line(const csmp::run::RunConfig& rc, const csmp::run::Outcome& outcome,
-                       double ms) {
+std::string stats_line(const csmp::RunData& r) {
     std::string solver;
-    if (const auto& c = outcome.stats.cvode) {
+    if (r.cvode) {
         solver = fmt::format("; CVODE: {} RHS evaluations, {} for Jacobians, {} "
                              "Jacobians, {} nonlinear iterations",
-                             c->rhs, c->rhs_for_jacobian, c->jacobians, c->nonlinear_iterations);
-        if (c->restarts > 0)
-            solver += fmt::format(", {} restarts at switching instants", c->restarts);
-        if (c->root_evaluations > 0)
-            solver += fmt::format(", {} FINISH evaluations", c->root_evaluations);
+                             r.rhs, r.rhs_for_jacobian, r.jacobians, r.nonlinear_iterations);
+        if (r.restarts > 0)
+            solver += fmt::format(", {} restarts at switching instants", r.restarts);
+        if (r.root_evaluations > 0)
+            solver += fmt::format(", {} FINISH evaluations", r.root_evaluations);
     }
     return fmt::format("csmp: run {}: METHOD {}, {} steps ({} rejected), {} passes, {:.3f} ms{}\n",
-                       rc.number, rc.method->name, outcome.stats.steps, outcome.stats.rejected,
-                       outcome.stats.passes, ms, solver);
+                       r.number, r.method, r.steps, r.rejected, r.passes, r.milliseconds, solver);
 }
 
 int run_command(const std::string& path, const Loading& how, const RunFiles& files) {
     int code = kOk;
-    auto t = load(path, how, code);
-    if (!t) return code;
+    auto model = load(path, how, code);
+    if (!model) return code;
 
-    std::vector<std::unique_ptr<csmp::output::Writer>> owned;
-    // The plots end a run before the print table's closing line, as CSMP III printed them.
-    owned.push_back(std::make_unique<csmp::output::PrinterPlots>(stdout));
-    owned.push_back(std::make_unique<csmp::output::PrintTable>(stdout));
+    csmp::RunOptions options;
+    options.listing_text = false;
+    options.listing_stream = stdout; // the listing as it is made
+    options.csv_text = false;
+    options.columns = false;
+    options.csv_file = files.csv;
+    options.tsv_file = files.tsv;
+    options.mat_file = files.mat;
+    options.plot_dir = files.plot_dir;
+    options.prepar_file = files.prepar;
+    options.prepar_default = std::filesystem::path(path).stem().string() + ".prepar.csv";
+    if (isatty(fileno(stderr))) options.progress_tty = stderr;
+    options.cancel = &g_stop;
+    options.loop_budget = how.limits.loop_instructions;
+    // A run's warnings as they happen (function generators out of range); the rest after it.
+    options.on_message = [](const csmp::Message& m) { std::fputs(m.formatted.c_str(), stderr); };
+    const auto result = model->run(options);
 
-    for (const auto& [file, sep] : {std::pair{files.csv, ','}, std::pair{files.tsv, '\t'}}) {
-        if (file.empty()) continue;
-        auto f = result_file(file);
-        if (!f) return kIoError;
-        std::vector<std::vector<std::string>> lists;
-        for (const auto& rc : t->runs)
-            lists.push_back(rc.print);
-        owned.push_back(std::make_unique<csmp::output::CsvWriter>(
-            std::move(f), csmp::output::CsvWriter::union_of(lists), sep));
+    if (files.stats) {
+        for (const auto& r : result.runs)
+            std::fputs(stats_line(r).c_str(), stderr);
     }
-
-    // PREPAR's data set (S/360: a data set for an external plotting program): written when a
-    // run of the deck has a PREPAR card.
-    std::vector<std::vector<std::string>> prepared;
-    for (const auto& rc : t->runs) {
-        if (!rc.prepar.empty()) prepared.push_back(rc.prepar);
+    for (const auto& m : result.messages) {
+        const bool shown = m.severity == csmp::Severity::Warning && !m.file.empty();
+        if (!shown) std::fputs(m.formatted.c_str(), stderr);
     }
-    if (!prepared.empty()) {
-        const std::string file = files.prepar.empty()
-                                     ? std::filesystem::path(path).stem().string() + ".prepar.csv"
-                                     : files.prepar;
-        auto f = result_file(file);
-        if (!f) return kIoError;
-        std::fprintf(stderr, "csmp: note: PREPAR: the data set is '%s'\n", file.c_str());
-        owned.push_back(std::make_unique<csmp::output::CsvWriter>(
-            std::move(f), csmp::output::CsvWriter::union_of(prepared), ',',
-            csmp::output::CsvWriter::Source::Prepar));
-    } else if (!files.prepar.empty()) {
-        std::fprintf(stderr, "csmp: note: --prepar: the deck has no PREPAR card; nothing "
-                             "written\n");
-    }
-
-    csmp::output::GnuplotWriter* plots = nullptr;
-    if (!files.plot_dir.empty()) {
-        if (auto why = csmp::output::GnuplotWriter::check_available(); !why.empty()) {
-            std::fprintf(stderr, "csmp: error: --plot: %s\n", why.c_str());
-            return kIoError;
-        }
-        std::error_code ec;
-        std::filesystem::create_directories(files.plot_dir, ec);
-        if (ec) {
-            std::fprintf(stderr, "csmp: error: cannot make '%s': %s\n", files.plot_dir.c_str(),
-                         ec.message().c_str());
-            return kIoError;
-        }
-        auto g = std::make_unique<csmp::output::GnuplotWriter>(files.plot_dir);
-        plots = g.get();
-        owned.push_back(std::move(g));
-    }
-    if (isatty(fileno(stderr))) owned.push_back(std::make_unique<csmp::output::Progress>(stderr));
-    if (!files.mat.empty()) {
-        auto m = std::make_unique<csmp::output::MatWriter>(files.mat);
-        if (!m->open()) {
-            std::fprintf(stderr, "csmp: error: %s\n", m->error().c_str());
-            return kIoError;
-        }
-        owned.push_back(std::move(m));
-    }
-    std::vector<csmp::output::Writer*> writers;
-    for (auto& w : owned)
-        writers.push_back(w.get());
-
-    csmp::run::Simulator sim(t->lowered);
-    const auto& sink = t->sink;
-    sim.on_warning([&](const csmp::diag::Diagnostic& d) {
-        std::fputs(csmp::diag::format(d, sink.origin(d.loc.line)).c_str(), stderr);
-    });
-    sim.set_cancel(&g_stop);
-    sim.set_loop_budget(how.limits.loop_instructions);
-
-    for (const auto& rc : t->runs) {
-        if (g_stop.load()) break;
-        const auto started = std::chrono::steady_clock::now();
-        auto outcome = sim.run(rc, writers);
-        if (files.stats) {
-            const std::chrono::duration<double, std::milli> ms =
-                std::chrono::steady_clock::now() - started;
-            std::fputs(stats_line(rc, outcome, ms.count()).c_str(), stderr);
-        }
-        if (outcome.output_error) {
-            std::fprintf(stderr, "csmp: error: run %d: %s; the run was stopped\n", rc.number,
-                         outcome.output_error->c_str());
-            code = kIoError;
-            break;
-        }
-        if (outcome.interrupted) {
-            std::fprintf(stderr,
-                         "csmp: interrupted: run %d stopped at TIME=%s; the output so far is "
-                         "written\n",
-                         rc.number, csmp::output::exact(sim.value("TIME")).c_str());
-            break;
-        }
-        if (outcome.failure) {
-            csmp::diag::Diagnostic d{csmp::diag::Severity::Error, outcome.failure->loc,
-                                     "run " + std::to_string(rc.number) + ": " +
-                                         outcome.failure->message,
-                                     outcome.failure->card};
-            std::fputs(csmp::diag::format(d, sink.origin(d.loc.line)).c_str(), stderr);
-            if (outcome.failure->loop_budget)
-                std::fputs("csmp: note: a loop that needs more may be given it with "
-                           "--loop-budget N\n",
-                           stderr);
-            code = kRuntimeFailure;
-            break;
-        }
-    }
-    // Every result file is completed and renamed, after a failed or interrupted run too: what
-    // it holds is the output so far, whole.
-    for (auto& w : owned) {
-        if (w->close()) continue;
-        std::fprintf(stderr, "csmp: error: %s\n", w->error().c_str());
-        code = kIoError;
-    }
-    if (plots) {
-        for (const auto& p : plots->problems()) {
-            std::fprintf(stderr, "csmp: error: %s\n", p.c_str());
-            code = kIoError;
-        }
-        if (plots->written().empty() && plots->problems().empty())
-            std::fprintf(stderr, "csmp: note: --plot: the deck has no OUTPUT or PRTPLT "
-                                 "request; nothing plotted\n");
-    }
+    if (result.loop_budget_spent)
+        std::fputs("csmp: note: a loop that needs more may be given it with --loop-budget N\n",
+                   stderr);
+    if (!result.interrupted_at.empty())
+        std::fprintf(stderr, "csmp: interrupted: %s; the output so far is written\n",
+                     result.interrupted_at.c_str());
+    code = result.exit_code;
     if (auto why = csmp::io::stream_error(stdout, "standard output"); !why.empty()) {
         std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
         code = kIoError;
@@ -280,75 +158,75 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
 
 int check_command(const std::string& path, const Loading& how) {
     int code = kOk;
-    auto t = load(path, how, code);
-    if (!t) return code;
-    std::printf("%s: ok: %zu run%s\n", path.c_str(), t->runs.size(),
-                t->runs.size() == 1 ? "" : "s");
+    auto model = load(path, how, code);
+    if (!model) return code;
+    std::printf("%s: ok: %zu run%s\n", path.c_str(), model->run_count(),
+                model->run_count() == 1 ? "" : "s");
     return kOk;
 }
 
 // `csmp fn DECK NAME ARG...`: the value of a deck FUNCTION or a pure built-in, so a gain
 // schedule can be tabulated from the shell.
-int fn_command(const std::string& path, const Loading& how, const std::string& name_in,
+int fn_command(const std::string& path, const Loading& how, const std::string& name,
                const std::vector<double>& args) {
     int code = kOk;
-    auto t = load(path, how, code);
-    if (!t) return code;
-    std::string name = name_in;
-    for (auto& ch : name)
-        ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    std::vector<double> v = t->lowered.initial_values;
-    if (auto it = t->lowered.function_ids.find(name); it != t->lowered.function_ids.end()) {
-        const auto& f = t->lowered.functions[it->second];
-        if (args.size() != f.params.size()) {
-            std::fprintf(stderr, "csmp: error: FUNCTION %s takes %zu arguments, %zu given\n",
-                         name.c_str(), f.params.size(), args.size());
-            return kUsage;
-        }
-        for (std::size_t k = 0; k < args.size(); ++k)
-            v[f.params[k]] = args[k];
-        std::vector<csmp::run::RuntimeTable> tables;
-        csmp::run::Machine m{v.data(), &tables, &t->lowered.functions, false, false};
-        m.budget = how.limits.loop_instructions;
-        csmp::run::execute(f.code, m);
-        if (m.runaway) {
-            std::fprintf(stderr,
-                         "csmp: error: FUNCTION %s ran past %lld instructions in loops; it looks "
-                         "endless (a loop that needs more may be given it with --loop-budget "
-                         "N)\n",
-                         name.c_str(), static_cast<long long>(how.limits.loop_instructions));
-            return kRuntimeFailure;
-        }
-        if (m.bad_array) {
-            std::fprintf(stderr, "csmp: error: FUNCTION %s: subscript %s is outside %s(1-%u)\n",
-                         name.c_str(), csmp::output::exact(m.bad_index).c_str(),
-                         m.bad_array->name.c_str(), m.bad_array->size);
-            return kRuntimeFailure;
-        }
-        std::printf("%s\n", csmp::output::exact(v[f.result]).c_str());
-        return kOk;
+    auto model = load(path, how, code);
+    if (!model) return code;
+    std::string why;
+    const auto value = model->evaluate(name, args, why);
+    if (!value) {
+        std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
+        // An endless loop or a bad subscript is a runtime failure; a wrong call is usage.
+        const bool runtime = why.find("looks endless") != std::string::npos ||
+                             why.find("subscript") != std::string::npos;
+        return runtime ? kRuntimeFailure : kUsage;
     }
-    const csmp::stdlib::Builtin* b = csmp::stdlib::find(name);
-    const int n = static_cast<int>(args.size());
-    if (!b || !b->fn || b->implicit != csmp::stdlib::kNone) {
-        std::fprintf(stderr,
-                     "csmp: error: '%s' is not a FUNCTION of the deck nor a pure built-in\n",
-                     name.c_str());
-        return kUsage;
-    }
-    if (n < b->min_args || (b->max_args >= 0 && n > b->max_args)) {
-        std::fprintf(stderr, "csmp: error: %s: wrong number of arguments (%d)\n", name.c_str(), n);
-        return kUsage;
-    }
-    std::printf("%s\n", csmp::output::exact(b->fn(args.data(), n)).c_str());
+    std::printf("%s\n", csmp::output::exact(*value).c_str());
     return kOk;
 }
 
 int sort_command(const std::string& path, const Loading& how) {
     int code = kOk;
-    auto t = load(path, how, code);
-    if (!t) return code;
-    std::fputs(csmp::pipeline::output_variable_sequence(*t).c_str(), stdout);
+    auto model = load(path, how, code);
+    if (!model) return code;
+    std::fputs(model->sort_listing().c_str(), stdout);
+    return kOk;
+}
+
+// `csmp explain DECK [--dot]`: why each statement stands where the sort put it (also for a
+// deck that failed on an algebraic loop: then exit 65 after the explanation).
+int explain_command(const std::string& path, const Loading& how, bool dot) {
+    std::string why;
+    const auto text = csmp::io::read_text_file(path, why);
+    if (!text) {
+        std::fprintf(stderr, "csmp: error: cannot read deck '%s': %s\n", path.c_str(), why.c_str());
+        return kIoError;
+    }
+    csmp::TranslateOptions options;
+    options.read_disk = true;
+    options.fortran = how.fortran;
+    options.limits = how.limits;
+    const auto model = csmp::Model::translate(*text, path, options);
+    std::fputs(model.messages_text(false).c_str(), stderr);
+    std::fputs((dot ? csmp::explain_dot(model) : csmp::explain_text(model)).c_str(), stdout);
+    return model.ok() ? kOk : kModelError;
+}
+
+// `csmp trace DECK`: the first run's passes, one line each.
+int trace_command(const std::string& path, const Loading& how, const csmp::TraceOptions& opt) {
+    int code = kOk;
+    auto model = load(path, how, code);
+    if (!model) return code;
+    csmp::TraceOptions options = opt;
+    options.loop_budget = how.limits.loop_instructions;
+    options.cancel = &g_stop;
+    const auto trace = csmp::trace(*model, options);
+    if (!trace.error.empty()) {
+        std::fprintf(stderr, "csmp: error: %s\n", trace.error.c_str());
+        return kUsage;
+    }
+    std::fputs(csmp::trace_text(trace).c_str(), stdout);
+    if (!trace.failure.empty()) return kRuntimeFailure;
     return kOk;
 }
 
@@ -397,15 +275,34 @@ int main(int argc, char** argv) {
     fn->add_option("NAME", fn_name, "the function")->required();
     fn->add_option("ARGS", fn_args, "its arguments");
 
+    bool dot = false;
+    auto* explain = app.add_subcommand(
+        "explain", "say why each statement stands where the sort put it (and name the loops)");
+    explain->add_option("DECK", deck, "the CSMP deck")->required();
+    explain->add_flag("--dot", dot, "write the dependency graph in Graphviz DOT instead");
+    csmp::TraceOptions trace_options;
+    std::vector<std::string> trace_vars;
+    auto* trace = app.add_subcommand(
+        "trace", "show the first run's evaluation cycle pass by pass: TIME, stage, KEEP, "
+                 "memory, sources, variables");
+    trace->add_option("DECK", deck, "the CSMP deck")->required();
+    trace->add_option("--from", trace_options.from, "start at this TIME")->type_name("T");
+    trace->add_option("--passes", trace_options.passes, "how many passes to show (default 20)")
+        ->type_name("N")
+        ->check(CLI::PositiveNumber);
+    trace->add_option("--vars", trace_vars, "the variables to show (default: the PRINT list)")
+        ->type_name("A,B,...")
+        ->delimiter(',');
+
     std::vector<std::string> modules;
-    for (auto* sub : {run, fn}) {
+    for (auto* sub : {run, fn, trace}) {
         sub->add_option("--loop-budget", how.limits.loop_instructions,
                         "instructions one pass may spend in procedural and FORTRAN loops before "
                         "it is stopped as an endless loop")
             ->type_name("N")
             ->check(CLI::PositiveNumber);
     }
-    for (auto* sub : {run, check, sort, fn}) {
+    for (auto* sub : {run, check, sort, fn, explain, trace}) {
         sub->add_option("--max-steps", how.limits.steps,
                         "steps (and output rows) a run may take; a deck asking for more is "
                         "refused")
@@ -428,7 +325,7 @@ int main(int argc, char** argv) {
         return code == 0 ? kOk : kUsage;
     }
     for (const auto& m : modules) {
-        if (auto why = csmp::stdlib::load_module(m); !why.empty()) {
+        if (auto why = csmp::load_native_module(m); !why.empty()) {
             std::fprintf(stderr, "csmp: error: cannot load module '%s': %s\n", m.c_str(),
                          why.c_str());
             return kIoError;
@@ -456,9 +353,12 @@ int main(int argc, char** argv) {
     if (*run) return run_command(deck, how, files);
 
     how.show_notes = static_cast<bool>(*check);
-    int code = *check ? check_command(deck, how)
-               : *fn  ? fn_command(deck, how, fn_name, fn_args)
-                      : sort_command(deck, how);
+    trace_options.variables = trace_vars;
+    int code = *check     ? check_command(deck, how)
+               : *fn      ? fn_command(deck, how, fn_name, fn_args)
+               : *explain ? explain_command(deck, how, dot)
+               : *trace   ? trace_command(deck, how, trace_options)
+                          : sort_command(deck, how);
     if (auto why = csmp::io::stream_error(stdout, "standard output"); !why.empty()) {
         std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
         code = kIoError;

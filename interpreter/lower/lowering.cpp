@@ -13,6 +13,18 @@ namespace csmp::lower {
 
 namespace {
 
+// std::bit_cast, which emscripten 3.1.6's libc++ 13 (the WebAssembly build) lacks.
+template <class To, class From> To bit_cast(const From& from) {
+#if defined(__cpp_lib_bit_cast)
+    return std::bit_cast<To>(from);
+#else
+    static_assert(sizeof(To) == sizeof(From));
+    To to;
+    std::memcpy(&to, &from, sizeof to);
+    return to;
+#endif
+}
+
 // Temporaries are numbered per statement while lowering and moved above every named slot and
 // constant at the end (the final slot count is only known then).
 constexpr Slot kTempFlag = 0x80000000u;
@@ -166,7 +178,7 @@ class Lowerer {
         }
         out_.initial_values.assign(out_.slot_count, 0.0);
         for (const auto& [bits, slot] : constants_)
-            out_.initial_values[slot] = std::bit_cast<double>(bits);
+            out_.initial_values[slot] = bit_cast<double>(bits);
         return std::move(out_);
     }
 
@@ -230,7 +242,7 @@ class Lowerer {
         return it->second;
     }
     Slot constant(double c) {
-        auto bits = std::bit_cast<std::uint64_t>(c);
+        auto bits = bit_cast<std::uint64_t>(c);
         auto it = constants_.find(bits);
         if (it != constants_.end()) return it->second;
         Slot s = static_cast<Slot>(out_.slot_count++);
@@ -1084,7 +1096,7 @@ bool StatementLowerer::deck_arguments(const std::vector<ast::Expr>& args, const 
 // by later statements) and tells the run where to find them.
 void StatementLowerer::record_switch(const stdlib::Builtin& b, const std::vector<Slot>& list,
                                      Slot cells) {
-    SwitchSite site{b.next_switch, {}, cells};
+    SwitchSite site{b.next_switch, {}, cells, &b, origin_};
     for (std::size_t k = 0; k < static_cast<std::size_t>(b.max_args) && k < list.size(); ++k) {
         Slot s = list[k];
         if (s & kTempFlag) {

@@ -33,6 +33,10 @@ struct SwitchSite {
     stdlib::NextSwitchFn fn = nullptr;
     std::vector<Slot> args;
     Slot cells = ~0u; // memory functions (PULSE): their cells; else ~0u
+    // Which source, in which statement (index into LoweredModel::statements): `csmp trace`
+    // says when it fires.
+    const stdlib::Builtin* block = nullptr;
+    std::uint32_t statement = 0;
 };
 
 struct StatementInfo {

@@ -6,8 +6,8 @@
 
 namespace csmp::output {
 
-CsvWriter::CsvWriter(std::unique_ptr<io::AtomicFile> file, std::vector<std::string> columns,
-                     char sep, Source source)
+CsvWriter::CsvWriter(std::unique_ptr<io::Output> file, std::vector<std::string> columns, char sep,
+                     Source source)
     : file_(std::move(file)), columns_(std::move(columns)), sep_(sep), source_(source) {
     std::string header = "RUN";
     header += sep_;

@@ -21,10 +21,11 @@ namespace csmp::output {
 class CsvWriter final : public Writer {
   public:
     enum class Source { Print, Prepar };
-    // Writes into `file` (opened; renamed onto its target by close()). `sep` is ',' (CSV) or
+    // Writes into `file` (an AtomicFile opened, renamed onto its target by close(); or a
+    // StringOutput). `sep` is ',' (CSV) or
     // '\t' (TSV).
-    CsvWriter(std::unique_ptr<io::AtomicFile> file, std::vector<std::string> columns,
-              char sep = ',', Source source = Source::Print);
+    CsvWriter(std::unique_ptr<io::Output> file, std::vector<std::string> columns, char sep = ',',
+              Source source = Source::Print);
 
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;
@@ -37,7 +38,7 @@ class CsvWriter final : public Writer {
     static std::vector<std::string> union_of(const std::vector<std::vector<std::string>>& lists);
 
   private:
-    std::unique_ptr<io::AtomicFile> file_;
+    std::unique_ptr<io::Output> file_;
     std::vector<std::string> columns_;
     char sep_;
     Source source_;

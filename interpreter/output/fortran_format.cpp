@@ -124,10 +124,9 @@ std::string format_record(const std::vector<fortran::FormatItem>& format, const 
     return out;
 }
 
-void write_formatted(std::FILE* out, const std::vector<fortran::FormatItem>& format,
+void write_formatted(ListingStream& out, const std::vector<fortran::FormatItem>& format,
                      const double* values, int n) {
-    const std::string s = format_record(format, values, n);
-    std::fwrite(s.data(), 1, s.size(), out);
+    out.put(format_record(format, values, n));
 }
 
 } // namespace csmp::output

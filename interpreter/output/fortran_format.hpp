@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fortran/subprogram.hpp"
+#include "output/listing_stream.hpp"
 
 #include <cstdio>
 #include <string>
@@ -21,7 +22,7 @@ namespace csmp::output {
 // blank).
 std::string format_record(const std::vector<fortran::FormatItem>& format, const double* values,
                           int n);
-void write_formatted(std::FILE* out, const std::vector<fortran::FormatItem>& format,
+void write_formatted(ListingStream& out, const std::vector<fortran::FormatItem>& format,
                      const double* values, int n);
 
 } // namespace csmp::output

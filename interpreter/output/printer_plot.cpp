@@ -264,7 +264,7 @@ void PrinterPlots::prtplt(const PlotVariable& v) {
 }
 
 void PrinterPlots::table(const std::vector<std::string>& names) {
-    PrintTable t(out_.file());
+    PrintTable t(out_.same_target());
     RunHeader h;
     h.names = names;
     t.begin_rows(h);

@@ -48,6 +48,8 @@ void apply_native_directives(Translation& t, const std::vector<cards::Directive>
 std::unique_ptr<Translation> translate(const std::string& source, const std::string& file,
                                        const Options& options) {
     auto t = std::make_unique<Translation>(file, options.limits.diagnostics);
+    t->limits = options.limits;
+    t->set = options.set;
     const auto expanded =
         cards::expand_includes(source, file, options.read, t->sink, options.limits.included_cards);
     t->deck = cards::read_cards(expanded.text, file, t->sink);

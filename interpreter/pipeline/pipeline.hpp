@@ -32,6 +32,8 @@ struct Translation {
     lower::LoweredModel lowered;
     std::vector<run::RunConfig> runs;
     std::vector<fortran::Subprogram> functions; // FORTRAN FUNCTIONs after STOP
+    diag::Limits limits;                        // the budgets it was translated under
+    std::map<std::string, double> set;          // the overrides it was translated with
     bool ok = false;
 
     Translation(std::string file, std::size_t keep) : sink(std::move(file), keep) {}

@@ -63,7 +63,7 @@ class Simulator::CvodeBridge final : public CvodeModel {
     void evaluate(double t, const double* y) {
         for (std::size_t i = 0; i < s_.m_.states.size(); ++i)
             s_.v_[s_.m_.states[i].state] = y[i];
-        s_.pass(s_.limit_time(t), false);
+        s_.pass(s_.limit_time(t), false, PassKind::Solver);
     }
     Simulator& s_;
 };
@@ -139,7 +139,7 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
         const bool at_switch = lands && to_switch && time < t.fintim;
         if (at_switch) { // the derivatives just before the instant
             load_states(y_);
-            pass(limit_time(time), false);
+            pass(limit_time(time), false, PassKind::LeftLimit);
             read_derivs(k_[0]);
         }
         left_limit_ = HUGE_VAL;
@@ -150,7 +150,7 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
         if (at_switch) {
             // The derivatives just after the instant (left_limit_ is reset: TIME itself).
             load_states(y_);
-            pass(limit_time(time), false);
+            pass(limit_time(time), false, PassKind::RightLimit);
             read_derivs(k_[1]);
             // Where the derivatives jump, CVODE's history (a polynomial through the smooth
             // solution before the instant) is wrong after it: start again from this point, at

@@ -94,8 +94,9 @@ void Simulator::run_milne(const RunConfig& rc, const std::vector<output::Writer*
             for (std::size_t i = 0; i < n; ++i)
                 y_[i] = y[0][i] + 4 * step / 3 * (2 * f[3][i] - f[2][i] + 2 * f[1][i]);
             load_states(y_);
-            pass(at_switch ? time + step - kLimitProbe * step : time + step,
-                 false); // left limit at a switch
+            // The corrector's evaluation at the predicted point (its left limit at a switch).
+            pass(at_switch ? time + step - kLimitProbe * step : time + step, false,
+                 PassKind::Corrector);
             read_derivs(k_[1]);
             for (std::size_t i = 0; i < n; ++i) {
                 const double c = y[2][i] + step / 3 * (k_[1][i] + 4 * f[3][i] + f[2][i]);

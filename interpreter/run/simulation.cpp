@@ -28,11 +28,11 @@ Simulator::Simulator(const lower::LoweredModel& model) : m_(model), v_(model.slo
     hist_f_.assign(4, std::vector<double>(n));
 }
 
-void Simulator::pass(double time, bool keep, bool first) {
+void Simulator::pass(double time, bool keep, PassKind kind, int stage) {
     if (mach_.runaway) return; // an endless loop stopped a pass: the run ends at this step
     v_[lower::kTimeSlot] = time;
     v_[lower::kKeepSlot] = keep ? 1.0 : 0.0;
-    mach_.first_pass = first;
+    mach_.first_pass = kind == PassKind::First;
     mach_.budget = loop_budget_;
     execute(m_.prologue, mach_);
     if (!mach_.runaway) execute(m_.dynamic, mach_);
@@ -47,6 +47,13 @@ void Simulator::pass(double time, bool keep, bool first) {
     }
 
     if (mach_.table_warning) report_table_warnings(m_.dynamic);
+    if (observer_) [[unlikely]]
+        observe(kind, time, keep, stage);
+}
+
+void Simulator::observe(PassKind kind, double time, bool keep, int stage) {
+    const PassInfo info{kind, stats_.passes, stats_.steps, time, keep, stage};
+    if (!observer_(info, v_.data())) observer_stop_ = true;
 }
 
 void Simulator::execute_section(const lower::Program& p, bool first) {
@@ -111,6 +118,7 @@ void Simulator::start(const RunConfig& rc) {
     v_[lower::kTimeSlot] = 0.0;
     v_[lower::kKeepSlot] = 0.0;
     stats_ = {};
+    observer_stop_ = false;
     k1_saved_ = false;
     left_limit_ = HUGE_VAL;
     forced_finish_ = -1;
@@ -118,6 +126,7 @@ void Simulator::start(const RunConfig& rc) {
     zero_bound_.reset();
     mach_ = Machine{v_.data(), &tables_, &m_.functions, false, false};
     mach_.debug = &Simulator::debug_hook;
+    mach_.listing = &listing_;
     mach_.debug_context = this;
     tables_.assign(m_.table_ids.size(), {});
     for (const auto& [name, id] : m_.table_ids) {
@@ -227,7 +236,7 @@ bool Simulator::keep_going(double time, output::RowKind row, const std::vector<o
         end.finish_value = finish_value_;
         return false;
     }
-    if (cancel_ && cancel_->load(std::memory_order_relaxed)) {
+    if (observer_stop_ || (cancel_ && cancel_->load(std::memory_order_relaxed))) {
         out.interrupted = end.interrupted = end.failed = true;
         return false;
     }
@@ -240,7 +249,7 @@ void Simulator::debug_hook(void* self, int count) {
 
     const std::string text =
         s->debug_->dump(s->v_.data(), count, static_cast<int>(s->rows_emitted_ + 1));
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    s->listing_.put(text);
 }
 
 // An IMPL loop that did not converge, or a subscript outside its array, in any pass since the
@@ -326,7 +335,7 @@ void Simulator::accept_step(double time, double step) {
     k1_saved_ = false;
     load_states(y_);
     v_[lower::kDeltSlot] = step;
-    pass(time, true);
+    pass(time, true, PassKind::Accepted);
     ++stats_.steps;
 }
 
@@ -359,7 +368,7 @@ void Simulator::rk_stages(const Tableau& tab, double t0, double h,
     if (k1_saved_) {
         k[0] = k1_; // a retry from the same point: its first stage is known
     } else {
-        if (right_limit) pass(t0 + probe, false);
+        if (right_limit) pass(t0 + probe, false, PassKind::RightLimit);
         read_derivs(k[0]); // the accepted point's KEEP=1 pass is the first stage (D2)
         k1_ = k[0];
     }
@@ -372,7 +381,8 @@ void Simulator::rk_stages(const Tableau& tab, double t0, double h,
         }
         load_states(y_);
         const double stage_time = t0 + tab.c[s] * h;
-        pass(left_limit && tab.c[s] == 1.0 ? stage_time - probe : stage_time, false);
+        pass(left_limit && tab.c[s] == 1.0 ? stage_time - probe : stage_time, false,
+             PassKind::Stage, static_cast<int>(s) + 1);
         read_derivs(k[s]);
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -421,12 +431,13 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
         w->begin_run(head);
 
     execute_section(m_.initial, true);
+    if (observer_) observe(PassKind::Initial, 0.0, false, 0);
     execute_section(m_.ic, true);
-    pass(0.0, false, true);
+    pass(0.0, false, PassKind::First);
     // Again after the initialisation pass, for initial conditions that DYNAMIC computes
     // (`Y0 = 2.0*A`, `Y = INTGRL(Y0, ...)`); the same values for those from data or INITIAL.
     execute_section(m_.ic, true);
-    pass(0.0, true);
+    pass(0.0, true, PassKind::Accepted);
     output::RunEnd end;
     for (auto& f : finish_)
         f.side = 2;
@@ -449,6 +460,7 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
     }
     if (!out.failure && !out.interrupted && !out.output_error) {
         execute_section(m_.terminal, false);
+        if (observer_) observe(PassKind::Terminal, v_[lower::kTimeSlot], false, 0);
         if (runtime_fault(v_[lower::kTimeSlot], out)) end.failed = true;
     }
     end.start_time = 0.0;

@@ -59,9 +59,36 @@ struct Outcome {
     std::optional<Failure> failure;
     // A writer could not write (its message names the file): the run stopped there.
     std::optional<std::string> output_error;
-    bool interrupted = false; // stopped by the cancel flag at the end of a step
+    bool interrupted = false; // stopped by the cancel flag (or the pass observer) after a step
     Stats stats;
 };
+
+// What an evaluation of the model is in the cycle of decisions.md D2, for a pass observer.
+enum class PassKind : std::uint8_t {
+    Initial,    // the INITIAL section, once per run (not a DYNAMIC pass)
+    First,      // the initialisation pass at TIME 0 (KEEP=0)
+    Accepted,   // the KEEP=1 pass of an accepted point (TIME 0, then after every step)
+    Stage,      // a stage evaluation of a Runge-Kutta step (KEEP=0); PassInfo::stage numbers it
+    Corrector,  // MILNE: the evaluation at the predicted point (KEEP=0)
+    Solver,     // an evaluation CVODE asked for (KEEP=0)
+    LeftLimit,  // just before a switching instant (KEEP=0)
+    RightLimit, // just after a switching instant (KEEP=0)
+    Terminal,   // the TERMINAL section, once per run (not a DYNAMIC pass)
+};
+
+// One evaluation, as a pass observer sees it (after it ran).
+struct PassInfo {
+    PassKind kind = PassKind::Initial;
+    long pass = 0; // DYNAMIC passes of the run so far, this one included
+    long step = 0; // steps accepted before this pass
+    double time = 0;
+    bool keep = false;
+    int stage = 0; // Stage: 2, 3, ... (stage 1 of a step is the accepted point's KEEP=1 pass)
+};
+
+// Called after every evaluation with the slot array (LoweredModel::slots); returning false
+// stops the run at the end of the step, as the cancel flag does (Outcome::interrupted).
+using PassObserver = std::function<bool(const PassInfo&, const double* slots)>;
 
 class Simulator {
   public:
@@ -76,8 +103,12 @@ class Simulator {
     // stop button), with its rows so far: Outcome::interrupted. The flag may be set from
     // another thread or a signal handler.
     void set_cancel(const std::atomic<bool>* flag) { cancel_ = flag; }
+    // Where FORTRAN WRITE and CALL DEBUG print: the run's listing (default: stdout).
+    void set_listing(output::ListingStream to) { listing_ = to; }
     // The instructions one pass may spend in loops (diag::Limits::loop_instructions).
     void set_loop_budget(std::int64_t budget) { loop_budget_ = budget; }
+    // Watches every evaluation (`csmp trace`); without one a pass costs one branch more.
+    void set_pass_observer(PassObserver f) { observer_ = std::move(f); }
 
     // The slot array after the last run (for tests).
     [[nodiscard]] double value(const std::string& name) const { return v_[m_.slot(name)]; }
@@ -92,7 +123,9 @@ class Simulator {
     };
 
     void start(const RunConfig& rc);
-    void pass(double time, bool keep, bool first = false);
+    // One DYNAMIC pass; `kind` (and a stage's number) only tells the observer.
+    void pass(double time, bool keep, PassKind kind, int stage = 0);
+    void observe(PassKind kind, double time, bool keep, int stage);
     void load_states(const std::vector<double>& y);
     void read_states(std::vector<double>& y) const;
     void read_derivs(std::vector<double>& k) const;
@@ -169,6 +202,9 @@ class Simulator {
     std::vector<double> v_;
     Machine mach_;
     const std::atomic<bool>* cancel_ = nullptr;
+    output::ListingStream listing_{stdout};
+    PassObserver observer_;
+    bool observer_stop_ = false; // the observer asked to stop
     std::int64_t loop_budget_ = diag::Limits{}.loop_instructions;
     std::unique_ptr<DebugDump> debug_;    // CALL DEBUG's dump, made at a run's first dump
     std::vector<std::string> debug_data_; // the run's data names (its PARAMETERS)

@@ -95,7 +95,7 @@ inline bool jump(const lower::Program& p, std::size_t& pc, std::uint32_t target,
     case Op::Write: {
         double buf[kMaxCallArgs];
         gather(buf, v, args + i.b, i.n);
-        output::write_formatted(m.listing, p.formats[i.c], buf, i.n);
+        if (m.listing) output::write_formatted(*m.listing, p.formats[i.c], buf, i.n);
         break;
     }
 

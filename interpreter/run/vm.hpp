@@ -2,6 +2,7 @@
 #pragma once
 
 #include "lower/program.hpp"
+#include "output/listing_stream.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -30,7 +31,7 @@ struct Machine {
     // number (1, 2, ...).
     void (*debug)(void* context, int count) = nullptr;
     void* debug_context = nullptr;
-    std::FILE* listing = stdout; // where WRITE prints
+    output::ListingStream* listing = nullptr; // where WRITE prints (the run's listing)
     // The loop budget of this pass (diag::Limits::loop_instructions): every backward jump
     // charges the instructions it repeats. When it runs out the pass stops there (sticky):
     // `runaway` is the innermost program and instruction, `runaway_caller` the outermost (the

@@ -860,6 +860,7 @@ class ModelBuilder {
             return;
         }
         active_macros_.push_back(def.name);
+        const std::size_t first_new = model_.section(current_).statements.size();
         Substitution sub;
         for (std::size_t k = 0; k < def.inputs.size(); ++k)
             sub.inputs[def.inputs[k]] = &call.args[k];
@@ -883,6 +884,29 @@ class ModelBuilder {
         }
         if (def.procedural) expand_procedural(c, a, call, def, sub);
         active_macros_.pop_back();
+        record_macro_origin(c, call, def, sub, first_new);
+    }
+
+    // Where the statements of one expansion came from, for `csmp explain`: this call (inner
+    // calls recorded theirs first, so it goes in front), and the body's name for each ZZnnnn.
+    void record_macro_origin(const ast::Card& c, const ast::Call& call, const MacroDef& def,
+                             const Substitution& sub, std::size_t first_new) {
+        const Located at = where(c, call.function.offset);
+        const MacroCall here{def.name, at.loc, at.card};
+        auto& statements = model_.section(current_).statements;
+        for (std::size_t i = first_new; i < statements.size(); ++i) {
+            auto& m = statements[i].macros;
+            m.insert(m.begin(), here);
+        }
+        for (const auto& [dummy, name] : sub.renames) {
+            // (dummy by an init-capture: clang 14, the WebAssembly build's, cannot capture a
+            // structured binding.)
+            const auto is = [&d = dummy](const std::vector<std::string>& l) {
+                return std::find(l.begin(), l.end(), d) != l.end();
+            };
+            if (!is(def.outputs) && !is(def.inputs))
+                model_.macro_internals.emplace(name, Model::MacroInternal{dummy, here});
+        }
     }
 
     void assignment(const ast::Card& c) { assignment(c, std::get<ast::Assignment>(c.body)); }

@@ -27,6 +27,7 @@ class Checker {
         SortedModel sorted;
         for (const auto& sec : m_.sections)
             sorted.order.push_back(sort(sec));
+        sorted.loops = std::move(loops_);
         return sorted;
     }
 
@@ -257,6 +258,7 @@ class Checker {
             for (auto node : loop)
                 statements.push_back(members[node].front());
             report_loop(sec, statements);
+            loops_.push_back({sec.kind, std::move(statements)});
         }
         std::vector<std::size_t> sequence;
         for (auto node : res.order)
@@ -295,6 +297,7 @@ class Checker {
     diag::Sink& sink_;
     std::unordered_set<std::string> used_;
     std::map<std::string, SectionKind> first_def_section_;
+    std::vector<AlgebraicLoop> loops_;
 };
 
 } // namespace

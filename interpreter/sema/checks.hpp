@@ -37,9 +37,17 @@ struct Symbols {
     }
 };
 
+// An algebraic loop the sort found: statement indices of one section, each waiting for the
+// next and the last for the first (an IMPL loop is named by its IMPL statement).
+struct AlgebraicLoop {
+    SectionKind section = SectionKind::Dynamic;
+    std::vector<std::size_t> statements;
+};
+
 // Section execution orders (indices into Section::statements), filled by check_model.
 struct SortedModel {
     std::vector<std::vector<std::size_t>> order; // per SectionKind
+    std::vector<AlgebraicLoop> loops;            // reported as errors; kept for `csmp explain`
 };
 
 // Runs every check, reports into `sink`, and sorts the parallel sections.

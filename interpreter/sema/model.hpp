@@ -38,6 +38,13 @@ struct ProceduralBlock {
     }
 };
 
+// A MACRO call that a statement was expanded from (`csmp explain` names it).
+struct MacroCall {
+    std::string name;    // the MACRO
+    diag::SourceLoc loc; // the call (its card: the deck's, or an enclosing MACRO's body)
+    std::string card;
+};
+
 // One structure statement: `outputs = expr`, or `output = BLOCK(args)` for a dynamic block.
 struct Statement {
     std::vector<std::string> outputs;
@@ -52,6 +59,7 @@ struct Statement {
     const ProceduralBlock* procedural = nullptr; // a procedural block (outputs/inputs by D6)
     int group = -1; // index into Section::groups when the statement is in an IMPL loop
     std::vector<diag::SourceLoc> input_locs; // where each input is first read
+    std::vector<MacroCall> macros; // the MACRO calls it came from, outermost first (or none)
 
     [[nodiscard]] bool is_block() const { return block != nullptr; }
     // True when the outputs are integrator states (known at the start of a pass, D6).
@@ -146,7 +154,14 @@ struct Model {
     // expressions rewritten by hoisting
     std::deque<ast::Call> owned_calls;
     std::deque<ProceduralBlock> procedural_blocks;
-    ArraySizes arrays;           // STORAGE and array-integrator arrays (sema/arrays.hpp)
+    ArraySizes arrays; // STORAGE and array-integrator arrays (sema/arrays.hpp)
+    // Each ZZnnnn a MACRO expansion gave an internal variable: the body's name for it, and the
+    // call (`csmp explain`).
+    struct MacroInternal {
+        std::string name;
+        MacroCall call;
+    };
+    std::map<std::string, MacroInternal> macro_internals;
     std::set<std::string> fixed; // FIXED: INTEGER model variables (decisions.md D8)
     const std::vector<std::string>* lines = nullptr; // the deck's cards, for diagnostics
     [[nodiscard]] std::string card(int line) const {

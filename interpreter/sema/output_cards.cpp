@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace csmp::sema {
 
@@ -43,8 +46,22 @@ std::optional<double> number(const std::string& s) {
     std::string u = upper(t);
     for (auto& c : u)
         if (c == 'D') c = 'E';
+#if defined(__cpp_lib_to_chars)
     const auto [end, ec] = std::from_chars(u.data(), u.data() + u.size(), v);
     if (ec != std::errc() || end != u.data() + u.size()) return std::nullopt;
+#else
+    // The WebAssembly build: emscripten 3.1.6's libc++ 13 has no std::from_chars for double.
+    // strtod, refusing what from_chars refuses (a leading blank or '+', hexadecimal; overflow,
+    // and underflow to zero, but not a subnormal result).
+    if (u[0] == '+' || std::isspace(static_cast<unsigned char>(u[0])) ||
+        u.find('X') != std::string::npos)
+        return std::nullopt;
+    errno = 0;
+    char* end = nullptr;
+    v = std::strtod(u.c_str(), &end);
+    if (end != u.c_str() + u.size() || (errno == ERANGE && (v == 0 || std::isinf(v))))
+        return std::nullopt;
+#endif
     return v;
 }
 

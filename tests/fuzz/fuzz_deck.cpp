@@ -3,7 +3,7 @@
 // Built by tools/fuzz with clang, ASan and UBSan; a crash, a sanitizer report, a leak or a
 // time-out (a hang) is a finding. The budgets are small so one input costs milliseconds: a
 // deck that needs more is refused with a diagnostic, which is itself the path under test.
-#include "cli/bundled_modules.hpp"
+#include "api/bundled_modules.hpp"
 #include "io/files.hpp"
 #include "output/csv_writer.hpp"
 #include "output/mat_writer.hpp"
@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         return deck;
     };
-    options.native = csmp::cli::bundled_module;
+    options.native = csmp::api::bundled_module;
     options.set = {};
     options.limits.macro_statements = 20'000;
     options.limits.included_cards = 20'000;

@@ -1,11 +1,12 @@
-#include "cli/bundled_modules.hpp"
+#include "api/bundled_modules.hpp"
 
 #include "fa18_schedules.hpp"
 #include "stdlib/native_loader.hpp"
 
 #include <map>
+#include <mutex>
 
-namespace csmp::cli {
+namespace csmp::api {
 
 namespace {
 struct Bundled {
@@ -18,7 +19,11 @@ constexpr Bundled kBundled[] = {
 } // namespace
 
 std::optional<std::vector<std::string>> bundled_module(const std::string& name) {
+    // The registry is one table for the process: a module is registered once, under a lock,
+    // so models translated on several threads may ask for it at the same time.
+    static std::mutex lock;
     static std::map<std::string, std::vector<std::string>> loaded;
+    const std::scoped_lock hold(lock);
     if (auto it = loaded.find(name); it != loaded.end()) return it->second;
     for (const auto& b : kBundled) {
         if (name == b.name) return loaded[name] = stdlib::register_module(b.init);
@@ -26,4 +31,4 @@ std::optional<std::vector<std::string>> bundled_module(const std::string& name) 
     return std::nullopt;
 }
 
-} // namespace csmp::cli
+} // namespace csmp::api

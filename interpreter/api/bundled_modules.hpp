@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-namespace csmp::cli {
+namespace csmp::api {
 
 // Registers the bundled module `name` (upper case) once; the names of its functions, or
-// nothing when csmp has no module of that name.
+// nothing when csmp has no module of that name. Safe to call from several threads.
 std::optional<std::vector<std::string>> bundled_module(const std::string& name);
 
-} // namespace csmp::cli
+} // namespace csmp::api

@@ -1,0 +1,181 @@
+// Model: translation, and what it found (messages, data values, the sort, FUNCTION values).
+#include "api/bundled_modules.hpp"
+#include "api/csmp.hpp"
+#include "api/messages.hpp"
+#include "io/files.hpp"
+#include "output/number_format.hpp"
+#include "pipeline/pipeline.hpp"
+#include "run/vm.hpp"
+#include "stdlib/native_loader.hpp"
+#include "stdlib/registry.hpp"
+
+#include <cctype>
+#include <filesystem>
+
+namespace csmp {
+
+namespace {
+
+std::string upper(std::string s) {
+    for (auto& c : s)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string normal(const std::string& path) {
+    return std::filesystem::path(path).lexically_normal().string();
+}
+
+pipeline::Options stage_options(const TranslateOptions& o) {
+    pipeline::Options p;
+    std::map<std::string, std::string> files;
+    for (const auto& [path, text] : o.files)
+        files[normal(path)] = text;
+    const bool disk = o.read_disk;
+    p.read = [files = std::move(files), disk](const std::string& path,
+                                              std::string& why) -> std::optional<std::string> {
+        if (auto it = files.find(normal(path)); it != files.end()) return it->second;
+        if (disk) return io::read_text_file(path, why);
+        why = "No such file in the deck's file set";
+        return std::nullopt;
+    };
+    p.fortran = o.fortran;
+    for (const auto& [name, value] : o.set)
+        p.set[upper(name)] = value;
+    p.limits = o.limits;
+    p.native = api::bundled_module;
+    return p;
+}
+
+} // namespace
+
+Model Model::translate(const std::string& text, const std::string& file,
+                       const TranslateOptions& options) {
+    std::shared_ptr<const pipeline::Translation> t =
+        pipeline::translate(text, file, stage_options(options));
+    Model m(t);
+    for (const auto& d : t->sink.all())
+        m.messages_.push_back(api::to_message(d, t->sink));
+    return m;
+}
+
+Model Model::load(const std::string& path, TranslateOptions options) {
+    std::string why;
+    const auto text = io::read_text_file(path, why);
+    if (!text) {
+        auto t = std::make_shared<pipeline::Translation>(path, options.limits.diagnostics);
+        t->sink.error({}, "cannot read deck '" + path + "': " + why);
+        Model m(t);
+        m.messages_.push_back(api::to_message(t->sink.all().back(), t->sink));
+        return m;
+    }
+    options.read_disk = true;
+    return translate(*text, path, options);
+}
+
+bool Model::ok() const {
+    return t_->ok;
+}
+const std::string& Model::file() const {
+    return t_->model.file;
+}
+const std::vector<Message>& Model::messages() const {
+    return messages_;
+}
+std::size_t Model::error_count() const {
+    return t_->sink.error_count();
+}
+std::size_t Model::run_count() const {
+    return t_->runs.size();
+}
+
+std::string Model::messages_text(bool notes) const {
+    std::string out;
+    for (const auto& m : messages_) {
+        if (m.severity == Severity::Note && !notes) continue;
+        out += m.formatted;
+    }
+    return out + diag::dropped_line(t_->sink);
+}
+
+std::vector<DataValue> Model::parameters() const {
+    std::vector<DataValue> out;
+    if (t_->model.runs.empty()) return out;
+    // A name given twice (an INCLUDEd listing's value, then the deck's own) is listed once,
+    // at its first place, with the value and card that take effect: the last.
+    std::map<std::string, std::size_t> index;
+    for (const auto& d : t_->model.runs.front().data) {
+        if (d.values.empty()) continue;
+        const auto where = t_->sink.origin(d.loc.line);
+        DataValue v{d.name,   d.keyword,  d.values.front(),
+                    d.values, where.file, d.loc.line > 0 ? where.line : 0,
+                    d.loc.col};
+        if (auto it = index.find(d.name); it != index.end()) {
+            out[it->second] = std::move(v);
+            continue;
+        }
+        index.emplace(d.name, out.size());
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+std::string Model::sort_listing() const {
+    if (!t_->ok) return "";
+    return pipeline::output_variable_sequence(*t_);
+}
+
+std::optional<double> Model::evaluate(const std::string& name_in, const std::vector<double>& args,
+                                      std::string& why) const {
+    if (!t_->ok) {
+        why = "the deck did not translate";
+        return std::nullopt;
+    }
+    const std::string name = upper(name_in);
+    const auto& lowered = t_->lowered;
+    if (auto it = lowered.function_ids.find(name); it != lowered.function_ids.end()) {
+        const auto& f = lowered.functions[it->second];
+        if (args.size() != f.params.size()) {
+            why = "FUNCTION " + name + " takes " + std::to_string(f.params.size()) +
+                  " arguments, " + std::to_string(args.size()) + " given";
+            return std::nullopt;
+        }
+        std::vector<double> v = lowered.initial_values;
+        for (std::size_t k = 0; k < args.size(); ++k)
+            v[f.params[k]] = args[k];
+        std::vector<run::RuntimeTable> tables;
+        run::Machine m{v.data(), &tables, &lowered.functions, false, false};
+        m.budget = t_->limits.loop_instructions;
+        run::execute(f.code, m);
+        if (m.runaway) {
+            why = "FUNCTION " + name + " ran past " + std::to_string(t_->limits.loop_instructions) +
+                  " instructions in loops; it looks endless (a loop that needs more may be "
+                  "given it with --loop-budget N)";
+            return std::nullopt;
+        }
+        if (m.bad_array) {
+            why = "FUNCTION " + name + ": subscript " + output::exact(m.bad_index) +
+                  " is outside " + m.bad_array->name + "(1-" + std::to_string(m.bad_array->size) +
+                  ")";
+            return std::nullopt;
+        }
+        return v[f.result];
+    }
+    const stdlib::Builtin* b = stdlib::find(name);
+    const int n = static_cast<int>(args.size());
+    if (!b || !b->fn || b->implicit != stdlib::kNone) {
+        why = "'" + name + "' is not a FUNCTION of the deck nor a pure built-in";
+        return std::nullopt;
+    }
+    if (n < b->min_args || (b->max_args >= 0 && n > b->max_args)) {
+        why = name + ": wrong number of arguments (" + std::to_string(n) + ")";
+        return std::nullopt;
+    }
+    return b->fn(args.data(), n);
+}
+
+std::string load_native_module(const std::string& path) {
+    return stdlib::load_module(path);
+}
+
+} // namespace csmp

@@ -1,0 +1,282 @@
+// Model::run: the deck's runs under one Simulator, with the writers the host asked for (the
+// listing, CSV/TSV/MAT/PREPAR files, gnuplot pictures, columns kept in memory, progress).
+#include "api/csmp.hpp"
+#include "api/messages.hpp"
+#include "api/recorder.hpp"
+#include "io/files.hpp"
+#include "output/csv_writer.hpp"
+#include "output/gnuplot_writer.hpp"
+#include "output/mat_writer.hpp"
+#include "output/number_format.hpp"
+#include "output/print_table.hpp"
+#include "output/printer_plot.hpp"
+#include "output/progress.hpp"
+#include "pipeline/pipeline.hpp"
+#include "run/simulation.hpp"
+
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <set>
+
+namespace csmp {
+
+const std::vector<double>* RunData::column(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (names[i] == name) return &columns[i];
+    }
+    return nullptr;
+}
+
+namespace {
+
+// Blocks whose output is piecewise constant, changing only at sampling or switching instants:
+// a plot draws them as steps.
+const std::set<std::string>& held_blocks() {
+    static const std::set<std::string> kHeld{"ZHOLD", "QNTZR", "IMPULS", "PULSE",
+                                             "STEP",  "RST",   "COMPAR"};
+    return kHeld;
+}
+
+std::set<std::string> stairs_of(const sema::Model& model) {
+    std::set<std::string> out;
+    for (const auto& sec : model.sections) {
+        for (const auto& st : sec.statements) {
+            if (st.block && held_blocks().count(std::string(st.block->name)))
+                out.insert(st.outputs.begin(), st.outputs.end());
+        }
+    }
+    return out;
+}
+
+std::string upper(std::string s) {
+    for (auto& c : s)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+void fail(Result& r, RunStatus status, int code, const std::string& text) {
+    if (r.status == RunStatus::Ok || status == RunStatus::OutputError) {
+        r.status = status;
+        r.exit_code = code;
+    }
+    Message m;
+    m.message = text;
+    m.formatted = "csmp: error: " + text + "\n";
+    r.messages.push_back(m);
+}
+
+// The files the host asked for, opened; false (reported in `r`) when one cannot be made.
+bool open_files(const pipeline::Translation& t, const RunOptions& o, Result& r,
+                std::vector<std::unique_ptr<output::Writer>>& owned,
+                output::GnuplotWriter*& plots) {
+    auto file = [&](const std::string& path) -> std::unique_ptr<io::AtomicFile> {
+        auto f = std::make_unique<io::AtomicFile>(path);
+        if (!f->open()) {
+            fail(r, RunStatus::OutputError, 74, f->error());
+            return nullptr;
+        }
+        return f;
+    };
+    std::vector<std::vector<std::string>> lists;
+    for (const auto& rc : t.runs)
+        lists.push_back(rc.print);
+    const auto columns = output::CsvWriter::union_of(lists);
+    for (const auto& [path, sep] : {std::pair{o.csv_file, ','}, std::pair{o.tsv_file, '\t'}}) {
+        if (path.empty()) continue;
+        auto f = file(path);
+        if (!f) return false;
+        owned.push_back(std::make_unique<output::CsvWriter>(std::move(f), columns, sep));
+    }
+    // PREPAR's data set (S/360: for an external plotting program): when a run asks for it.
+    std::vector<std::vector<std::string>> prepared;
+    for (const auto& rc : t.runs) {
+        if (!rc.prepar.empty()) prepared.push_back(rc.prepar);
+    }
+    const bool prepar_wanted = !o.prepar_file.empty() || !o.prepar_default.empty();
+    if (!prepared.empty() && prepar_wanted) {
+        const std::string path = o.prepar_file.empty() ? o.prepar_default : o.prepar_file;
+        auto f = file(path);
+        if (!f) return false;
+        r.messages.push_back({Severity::Note, "", 0, 0, "PREPAR: the data set is '" + path + "'",
+                              "", "csmp: note: PREPAR: the data set is '" + path + "'\n"});
+        owned.push_back(
+            std::make_unique<output::CsvWriter>(std::move(f), output::CsvWriter::union_of(prepared),
+                                                ',', output::CsvWriter::Source::Prepar));
+    } else if (prepared.empty() && !o.prepar_file.empty()) {
+        r.messages.push_back({Severity::Note, "", 0, 0,
+                              "--prepar: the deck has no PREPAR card; nothing written", "",
+                              "csmp: note: --prepar: the deck has no PREPAR card; nothing "
+                              "written\n"});
+    }
+    if (!o.plot_dir.empty()) {
+        if (auto why = output::GnuplotWriter::check_available(); !why.empty()) {
+            fail(r, RunStatus::OutputError, 74, "--plot: " + why);
+            return false;
+        }
+        std::error_code ec;
+        std::filesystem::create_directories(o.plot_dir, ec);
+        if (ec) {
+            fail(r, RunStatus::OutputError, 74,
+                 "cannot make '" + o.plot_dir + "': " + ec.message());
+            return false;
+        }
+        auto g = std::make_unique<output::GnuplotWriter>(o.plot_dir);
+        plots = g.get();
+        owned.push_back(std::move(g));
+    }
+    if (o.progress_tty) owned.push_back(std::make_unique<output::Progress>(o.progress_tty));
+    if (!o.mat_file.empty()) {
+        auto m = std::make_unique<output::MatWriter>(o.mat_file);
+        if (!m->open()) {
+            fail(r, RunStatus::OutputError, 74, m->error());
+            return false;
+        }
+        owned.push_back(std::move(m));
+    }
+    return true;
+}
+
+} // namespace
+
+Result Model::run(const RunOptions& o) const {
+    Result r;
+    const pipeline::Translation& t = *t_;
+    if (!t.ok) {
+        r.status = RunStatus::ModelError;
+        r.exit_code = 65;
+        return r;
+    }
+    // Overrides given to the run plan the runs again (a slider, a sweep): the model itself,
+    // sorted and lowered, is shared.
+    std::vector<run::RunConfig> replanned;
+    const std::vector<run::RunConfig>* runs = &t.runs;
+    if (!o.set.empty()) {
+        diag::Sink sink(t.model.file, t.limits.diagnostics);
+        std::map<std::string, double> set = t.set;
+        for (const auto& [name, value] : o.set)
+            set[upper(name)] = value;
+        // The translation's own overrides, then the run's (which win).
+        replanned = run::plan_runs(t.model, sink, set, t.limits);
+        if (sink.has_errors()) {
+            for (const auto& d : sink.all())
+                r.messages.push_back(api::to_message(d, t.sink));
+            r.status = RunStatus::ModelError;
+            r.exit_code = 65;
+            return r;
+        }
+        runs = &replanned;
+    }
+
+    std::vector<std::unique_ptr<output::Writer>> owned;
+    // The plots end a run before the print table's closing line, as CSMP III printed them.
+    if (o.listing_stream || o.listing_text) {
+        const output::ListingStream to = o.listing_stream ? output::ListingStream(o.listing_stream)
+                                                          : output::ListingStream(&r.listing);
+        owned.push_back(std::make_unique<output::PrinterPlots>(to));
+        owned.push_back(std::make_unique<output::PrintTable>(to.same_target()));
+    }
+    io::StringOutput* csv_text = nullptr;
+    if (o.csv_text) {
+        std::vector<std::vector<std::string>> lists;
+        for (const auto& rc : *runs)
+            lists.push_back(rc.print);
+        auto s = std::make_unique<io::StringOutput>();
+        csv_text = s.get();
+        owned.push_back(std::make_unique<output::CsvWriter>(
+            std::move(s), output::CsvWriter::union_of(lists), ','));
+    }
+    output::GnuplotWriter* plots = nullptr;
+    if (!open_files(t, o, r, owned, plots)) return r;
+    const std::set<std::string> stairs = stairs_of(t.model);
+    owned.push_back(std::make_unique<api::Recorder>(r.runs, stairs, o.columns));
+    if (o.progress) owned.push_back(std::make_unique<api::ProgressCallback>(o.progress));
+    std::vector<output::Writer*> writers;
+    for (auto& w : owned)
+        writers.push_back(w.get());
+
+    run::Simulator sim(t.lowered);
+    // WRITE and CALL DEBUG print into the listing, between the rows of the print table.
+    sim.set_listing(o.listing_stream ? output::ListingStream(o.listing_stream)
+                    : o.listing_text ? output::ListingStream(&r.listing)
+                                     : output::ListingStream());
+    sim.on_warning([&](const diag::Diagnostic& d) {
+        auto m = api::to_message(d, t.sink);
+        if (o.on_message) o.on_message(m);
+        r.messages.push_back(std::move(m));
+    });
+    sim.set_cancel(o.cancel);
+    sim.set_loop_budget(o.loop_budget.value_or(t.limits.loop_instructions));
+
+    for (const auto& rc : *runs) {
+        if (o.cancel && o.cancel->load()) {
+            r.status = RunStatus::Interrupted;
+            break;
+        }
+        const auto started = std::chrono::steady_clock::now();
+        const std::size_t recorded_before = r.runs.size();
+        auto outcome = sim.run(rc, writers);
+        const std::chrono::duration<double, std::milli> ms =
+            std::chrono::steady_clock::now() - started;
+        if (r.runs.size() > recorded_before) {
+            auto& rd = r.runs.back();
+            rd.steps = outcome.stats.steps;
+            rd.rejected = outcome.stats.rejected;
+            rd.passes = outcome.stats.passes;
+            rd.milliseconds = ms.count();
+            if (const auto& c = outcome.stats.cvode) {
+                rd.cvode = true;
+                rd.rhs = c->rhs;
+                rd.rhs_for_jacobian = c->rhs_for_jacobian;
+                rd.jacobians = c->jacobians;
+                rd.nonlinear_iterations = c->nonlinear_iterations;
+                rd.restarts = c->restarts;
+                rd.root_evaluations = c->root_evaluations;
+            }
+        }
+        if (outcome.output_error) {
+            fail(r, RunStatus::OutputError, 74,
+                 "run " + std::to_string(rc.number) + ": " + *outcome.output_error +
+                     "; the run was stopped");
+            break;
+        }
+        if (outcome.interrupted) {
+            r.status = RunStatus::Interrupted;
+            r.interrupted_at = "run " + std::to_string(rc.number) +
+                               " stopped at TIME=" + output::exact(sim.value("TIME"));
+            break;
+        }
+        if (outcome.failure) {
+            diag::Diagnostic d{diag::Severity::Error, outcome.failure->loc,
+                               "run " + std::to_string(rc.number) + ": " + outcome.failure->message,
+                               outcome.failure->card};
+            r.failure = api::to_message(d, t.sink);
+            r.messages.push_back(*r.failure);
+            r.loop_budget_spent = outcome.failure->loop_budget;
+            r.status = RunStatus::Failed;
+            r.exit_code = 70;
+            break;
+        }
+    }
+    // Every result is completed (a file renamed onto its name), after a failed or interrupted
+    // run too: what it holds is the output so far, whole.
+    for (auto& w : owned) {
+        if (!w->close()) fail(r, RunStatus::OutputError, 74, w->error());
+    }
+    if (plots) {
+        for (const auto& p : plots->problems())
+            fail(r, RunStatus::OutputError, 74, p);
+        r.files_written = plots->written();
+        if (plots->written().empty() && plots->problems().empty())
+            r.messages.push_back({Severity::Note, "", 0, 0,
+                                  "--plot: the deck has no OUTPUT or PRTPLT request; nothing "
+                                  "plotted",
+                                  "",
+                                  "csmp: note: --plot: the deck has no OUTPUT or PRTPLT request; "
+                                  "nothing plotted\n"});
+    }
+    if (csv_text) r.csv = csv_text->text();
+    return r;
+}
+
+} // namespace csmp
