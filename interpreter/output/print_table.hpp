@@ -19,7 +19,7 @@ namespace csmp::output {
 class PrintTable final : public Writer {
   public:
     explicit PrintTable(std::FILE* out) : out_(out) {}
-    explicit PrintTable(ListingStream out) : out_(out) {}
+    explicit PrintTable(const ListingStream& out) : out_(out) {}
 
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;

@@ -29,7 +29,7 @@ namespace csmp::output {
 class PrinterPlots final : public Writer {
   public:
     explicit PrinterPlots(std::FILE* out) : out_(out) {}
-    explicit PrinterPlots(ListingStream out) : out_(out) {}
+    explicit PrinterPlots(const ListingStream& out) : out_(out) {}
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;
     void end_run(const RunEnd& e) override;

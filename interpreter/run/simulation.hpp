@@ -104,7 +104,7 @@ class Simulator {
     // another thread or a signal handler.
     void set_cancel(const std::atomic<bool>* flag) { cancel_ = flag; }
     // Where FORTRAN WRITE and CALL DEBUG print: the run's listing (default: stdout).
-    void set_listing(output::ListingStream to) { listing_ = to; }
+    void set_listing(const output::ListingStream& to) { listing_ = to; }
     // The instructions one pass may spend in loops (diag::Limits::loop_instructions).
     void set_loop_budget(std::int64_t budget) { loop_budget_ = budget; }
     // Watches every evaluation (`csmp trace`); without one a pass costs one branch more.

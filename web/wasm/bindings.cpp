@@ -15,9 +15,10 @@ namespace {
 
 using nlohmann::json;
 
-// The worker's progress hook (a run cannot read messages while it goes on).
+// The worker's progress hook (a run cannot read messages while it goes on). The body is JavaScript
+// formatted as C++: `==`, never `===` (clang-format splits it into `== =`).
 EM_JS(void, report_progress, (int run, double time, double fintim), {
-    if (typeof globalThis.csmpProgress == = 'function') globalThis.csmpProgress(time, fintim, run);
+    if (typeof globalThis.csmpProgress == 'function') globalThis.csmpProgress(time, fintim, run);
 });
 
 const char* severity_name(csmp::Severity s) {
