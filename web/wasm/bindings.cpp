@@ -142,7 +142,8 @@ std::string run(const std::string& request) {
                             {"finish_variable", r.finish_variable},
                             {"finish_value", r.finish_value},
                             {"steps", r.steps},
-                            {"passes", r.passes}});
+                            {"passes", r.passes},
+                            {"ms", r.milliseconds}});
         }
         const std::chrono::duration<double, std::milli> ms =
             std::chrono::steady_clock::now() - started;
