@@ -112,8 +112,9 @@ struct RunOptions {
     // Runtime warnings as they happen (they are also in Result::messages).
     std::function<void(const Message&)> on_message;
 
-    // Where the listing (print tables, printer plots) goes: into Result::listing when
-    // `listing_text`, and/or as it is made to `listing_stream` (the CLI's stdout).
+    // Where the listing (print tables, printer plots, WRITE, CALL DEBUG) goes: as it is made
+    // to `listing_stream` when one is given (the CLI's stdout), else into Result::listing when
+    // `listing_text`, else nowhere.
     bool listing_text = true;
     std::FILE* listing_stream = nullptr;
     bool csv_text = true; // Result::csv: the bytes `csmp run --csv` writes
