@@ -41,6 +41,10 @@ endif()
 set(CSMP_WEB_SITE ${CMAKE_SOURCE_DIR}/build-web/site CACHE PATH "the built site (tools/build-web)")
 find_program(CSMP_NODE node)
 if(CSMP_NODE)
+  # The module alone: version(), a STIFF deck (CVODE in wasm), a syntax error as a diagnostic.
+  add_test(NAME wasm_smoke COMMAND ${CSMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/smoke.mjs
+                                   ${CSMP_WEB_SITE})
+  set_tests_properties(wasm_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME wasm_matches_cli
            COMMAND ${CSMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/compare_with_cli.mjs
                    ${CSMP_WEB_SITE} $<TARGET_FILE:csmp>)
