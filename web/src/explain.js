@@ -1,6 +1,8 @@
 // The Explain tab: explain()'s text, and its dependency graph (`dot`) drawn by Graphviz in a
 // worker of its own (graph-worker.js), with wheel zoom and drag pan.
 
+import { button, el } from './dom.js';
+
 const MAX_AUTO_NODES = 2500; // beyond this, layout waits for a click (it can take many seconds)
 const MIN_FIRST_SCALE = 0.6;  // a graph first shows at least this large (names readable)
 
@@ -13,11 +15,11 @@ export class Explain {
 
     this.graphBar = el('div', 'explain-bar');
     this.graphStatus = el('span', 'explain-status');
-    const fit = button('Fit', () => this.fit());
+    const fit = button('Fit', () => this.fit(), { cls: 'small' });
     fit.title = 'the whole graph (double-click)';
-    const dotLink = button('DOT text', () => download('deck.dot', this.dot || '', 'text/vnd.graphviz'));
-    const svgLink = button('SVG', () => download('deck.svg', this.svg || '', 'image/svg+xml'));
-    this.drawButton = button('Draw graph', () => this.layout(true));
+    const dotLink = button('DOT text', () => download('deck.dot', this.dot || '', 'text/vnd.graphviz'), { cls: 'small' });
+    const svgLink = button('SVG', () => download('deck.svg', this.svg || '', 'image/svg+xml'), { cls: 'small' });
+    this.drawButton = button('Draw graph', () => this.layout(true), { cls: 'small' });
     this.drawButton.hidden = true;
     this.graphBar.append(this.graphStatus, this.drawButton, fit, dotLink, svgLink);
 
@@ -139,16 +141,4 @@ export function download(name, text, type = 'text/plain') {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-function button(label, onClick) {
-  const b = el('button', 'small');
-  b.type = 'button';
-  b.textContent = label;
-  b.addEventListener('click', onClick);
-  return b;
-}
 
-function el(tag, cls) {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  return e;
-}

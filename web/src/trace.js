@@ -2,6 +2,8 @@
 // End) move between passes; each pass record is a table, values that changed since the pass
 // before are marked.
 
+import { button, el } from './dom.js';
+
 export class Trace {
   constructor(root, { onRequest }) {
     this.root = root;
@@ -26,10 +28,10 @@ export class Trace {
     });
 
     const stepper = el('div', 'trace-stepper');
-    this.first = button('|◀', 'first pass (Home)', () => this.go(0));
-    this.prev = button('◀ back', 'previous pass (←)', () => this.go(this.index - 1));
-    this.next = button('forward ▶', 'next pass (→)', () => this.go(this.index + 1));
-    this.last = button('▶|', 'last pass (End)', () => this.go(this.passes.length - 1));
+    this.first = button('|◀', () => this.go(0), { title: 'first pass (Home)' });
+    this.prev = button('◀ back', () => this.go(this.index - 1), { title: 'previous pass (←)' });
+    this.next = button('forward ▶', () => this.go(this.index + 1), { title: 'next pass (→)' });
+    this.last = button('▶|', () => this.go(this.passes.length - 1), { title: 'last pass (End)' });
     this.position = el('span', 'trace-position');
     stepper.append(this.first, this.prev, this.position, this.next, this.last);
 
@@ -159,17 +161,4 @@ function label(text, control) {
   return l;
 }
 
-function button(text, title, onClick) {
-  const b = el('button');
-  b.type = 'button';
-  b.textContent = text;
-  b.title = title;
-  b.addEventListener('click', onClick);
-  return b;
-}
 
-function el(tag, cls) {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  return e;
-}
