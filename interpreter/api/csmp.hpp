@@ -142,6 +142,14 @@ struct Result {
     std::string listing, csv;
 };
 
+// What Model::evaluate gives: the value, or why there is none.
+struct Evaluation {
+    std::optional<double> value;
+    std::string why;
+    bool runtime_failure = false; // it ran and failed (an endless loop, a bad subscript), as
+                                  // opposed to a call that is wrong (no such function, arity)
+};
+
 class Model {
   public:
     // Translates a deck; never throws for a bad deck (see ok() and messages()).
@@ -165,10 +173,9 @@ class Model {
     // Runs every run of the deck. Thread-safe; a Model that is not ok() gives ModelError.
     [[nodiscard]] Result run(const RunOptions& options = {}) const;
 
-    // The value of a FUNCTION of the deck, or a pure built-in, at `args` (`csmp fn`); nothing
-    // with the reason in `why`.
-    [[nodiscard]] std::optional<double>
-    evaluate(const std::string& name, const std::vector<double>& args, std::string& why) const;
+    // The value of a FUNCTION of the deck, or a pure built-in, at `args` (`csmp fn`).
+    [[nodiscard]] Evaluation evaluate(const std::string& name,
+                                      const std::vector<double>& args) const;
 
     // The stages' own view, for tools inside this repository (explain, trace, tests).
     [[nodiscard]] const pipeline::Translation& translation() const { return *t_; }

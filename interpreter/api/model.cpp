@@ -125,21 +125,21 @@ std::string Model::sort_listing() const {
     return pipeline::output_variable_sequence(*t_);
 }
 
-std::optional<double> Model::evaluate(const std::string& name_in, const std::vector<double>& args,
-                                      std::string& why) const {
-    if (!t_->ok) {
-        why = "the deck did not translate";
-        return std::nullopt;
-    }
+Evaluation Model::evaluate(const std::string& name_in, const std::vector<double>& args) const {
+    Evaluation e;
+    auto refuse = [&e](std::string why, bool runtime = false) {
+        e.why = std::move(why);
+        e.runtime_failure = runtime;
+        return e;
+    };
+    if (!t_->ok) return refuse("the deck did not translate");
     const std::string name = upper(name_in);
     const auto& lowered = t_->lowered;
     if (auto it = lowered.function_ids.find(name); it != lowered.function_ids.end()) {
         const auto& f = lowered.functions[it->second];
-        if (args.size() != f.params.size()) {
-            why = "FUNCTION " + name + " takes " + std::to_string(f.params.size()) +
-                  " arguments, " + std::to_string(args.size()) + " given";
-            return std::nullopt;
-        }
+        if (args.size() != f.params.size())
+            return refuse("FUNCTION " + name + " takes " + std::to_string(f.params.size()) +
+                          " arguments, " + std::to_string(args.size()) + " given");
         std::vector<double> v = lowered.initial_values;
         for (std::size_t k = 0; k < args.size(); ++k)
             v[f.params[k]] = args[k];
@@ -147,31 +147,28 @@ std::optional<double> Model::evaluate(const std::string& name_in, const std::vec
         run::Machine m{v.data(), &tables, &lowered.functions, false, false};
         m.budget = t_->limits.loop_instructions;
         run::execute(f.code, m);
-        if (m.runaway) {
-            why = "FUNCTION " + name + " ran past " + std::to_string(t_->limits.loop_instructions) +
-                  " instructions in loops; it looks endless (a loop that needs more may be "
-                  "given it with --loop-budget N)";
-            return std::nullopt;
-        }
-        if (m.bad_array) {
-            why = "FUNCTION " + name + ": subscript " + output::exact(m.bad_index) +
-                  " is outside " + m.bad_array->name + "(1-" + std::to_string(m.bad_array->size) +
-                  ")";
-            return std::nullopt;
-        }
-        return v[f.result];
+        if (m.runaway)
+            return refuse("FUNCTION " + name + " ran past " +
+                              std::to_string(t_->limits.loop_instructions) +
+                              " instructions in loops; it looks endless (a loop that needs more "
+                              "may be given it with --loop-budget N)",
+                          true);
+        if (m.bad_array)
+            return refuse("FUNCTION " + name + ": subscript " + output::exact(m.bad_index) +
+                              " is outside " + m.bad_array->name + "(1-" +
+                              std::to_string(m.bad_array->size) + ")",
+                          true);
+        e.value = v[f.result];
+        return e;
     }
     const stdlib::Builtin* b = stdlib::find(name);
     const int n = static_cast<int>(args.size());
-    if (!b || !b->fn || b->implicit != stdlib::kNone) {
-        why = "'" + name + "' is not a FUNCTION of the deck nor a pure built-in";
-        return std::nullopt;
-    }
-    if (n < b->min_args || (b->max_args >= 0 && n > b->max_args)) {
-        why = name + ": wrong number of arguments (" + std::to_string(n) + ")";
-        return std::nullopt;
-    }
-    return b->fn(args.data(), n);
+    if (!b || !b->fn || b->implicit != stdlib::kNone)
+        return refuse("'" + name + "' is not a FUNCTION of the deck nor a pure built-in");
+    if (n < b->min_args || (b->max_args >= 0 && n > b->max_args))
+        return refuse(name + ": wrong number of arguments (" + std::to_string(n) + ")");
+    e.value = b->fn(args.data(), n);
+    return e;
 }
 
 std::string load_native_module(const std::string& path) {

@@ -67,8 +67,9 @@ void fail(Result& r, RunStatus status, int code, const std::string& text) {
 }
 
 // The files the host asked for, opened; false (reported in `r`) when one cannot be made.
-bool open_files(const pipeline::Translation& t, const RunOptions& o, Result& r,
-                std::vector<std::unique_ptr<output::Writer>>& owned,
+// `runs` are the runs as planned for this call; `columns` the CSV's (every PRINT name once).
+bool open_files(const std::vector<run::RunConfig>& runs, const std::vector<std::string>& columns,
+                const RunOptions& o, Result& r, std::vector<std::unique_ptr<output::Writer>>& owned,
                 output::GnuplotWriter*& plots) {
     auto file = [&](const std::string& path) -> std::unique_ptr<io::AtomicFile> {
         auto f = std::make_unique<io::AtomicFile>(path);
@@ -78,10 +79,6 @@ bool open_files(const pipeline::Translation& t, const RunOptions& o, Result& r,
         }
         return f;
     };
-    std::vector<std::vector<std::string>> lists;
-    for (const auto& rc : t.runs)
-        lists.push_back(rc.print);
-    const auto columns = output::CsvWriter::union_of(lists);
     for (const auto& [path, sep] : {std::pair{o.csv_file, ','}, std::pair{o.tsv_file, '\t'}}) {
         if (path.empty()) continue;
         auto f = file(path);
@@ -90,7 +87,7 @@ bool open_files(const pipeline::Translation& t, const RunOptions& o, Result& r,
     }
     // PREPAR's data set (S/360: for an external plotting program): when a run asks for it.
     std::vector<std::vector<std::string>> prepared;
-    for (const auto& rc : t.runs) {
+    for (const auto& rc : runs) {
         if (!rc.prepar.empty()) prepared.push_back(rc.prepar);
     }
     const bool prepar_wanted = !o.prepar_file.empty() || !o.prepar_default.empty();
@@ -176,18 +173,18 @@ Result Model::run(const RunOptions& o) const {
         owned.push_back(std::make_unique<output::PrinterPlots>(to));
         owned.push_back(std::make_unique<output::PrintTable>(to.same_target()));
     }
+    std::vector<std::vector<std::string>> lists;
+    for (const auto& rc : *runs)
+        lists.push_back(rc.print);
+    const auto columns = output::CsvWriter::union_of(lists);
     io::StringOutput* csv_text = nullptr;
     if (o.csv_text) {
-        std::vector<std::vector<std::string>> lists;
-        for (const auto& rc : *runs)
-            lists.push_back(rc.print);
         auto s = std::make_unique<io::StringOutput>();
         csv_text = s.get();
-        owned.push_back(std::make_unique<output::CsvWriter>(
-            std::move(s), output::CsvWriter::union_of(lists), ','));
+        owned.push_back(std::make_unique<output::CsvWriter>(std::move(s), columns, ','));
     }
     output::GnuplotWriter* plots = nullptr;
-    if (!open_files(t, o, r, owned, plots)) return r;
+    if (!open_files(*runs, columns, o, r, owned, plots)) return r;
     const std::set<std::string> stairs = stairs_of(t.model);
     owned.push_back(std::make_unique<api::Recorder>(r.runs, stairs, o.columns));
     if (o.progress) owned.push_back(std::make_unique<api::ProgressCallback>(o.progress));

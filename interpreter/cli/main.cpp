@@ -61,8 +61,9 @@ void install_signal_handlers() {
     std::signal(SIGPIPE, SIG_IGN);
 }
 
-// Reads and translates a deck, printing every diagnostic; nothing (with `code` set) on failure.
-std::optional<csmp::Model> load(const std::string& path, const Loading& how, int& code) {
+// Reads and translates a deck (INCLUDEs from the disk); nothing (exit 74 in `code`) when the
+// deck cannot be read.
+std::optional<csmp::Model> translate(const std::string& path, const Loading& how, int& code) {
     std::string why;
     const auto text = csmp::io::read_text_file(path, why);
     if (!text) {
@@ -75,13 +76,19 @@ std::optional<csmp::Model> load(const std::string& path, const Loading& how, int
     options.fortran = how.fortran;
     options.set = how.set;
     options.limits = how.limits;
-    auto model = csmp::Model::translate(*text, path, options);
+    return csmp::Model::translate(*text, path, options);
+}
+
+// Translates a deck, printing every diagnostic; nothing (with `code` set) unless it can run.
+std::optional<csmp::Model> load(const std::string& path, const Loading& how, int& code) {
+    auto model = translate(path, how, code);
+    if (!model) return std::nullopt;
     // Notes (which FUNCTION is used, ...) are for `csmp check`; runs show warnings and errors.
-    std::fputs(model.messages_text(how.show_notes || !model.ok()).c_str(), stderr);
-    if (!model.ok()) {
+    std::fputs(model->messages_text(how.show_notes || !model->ok()).c_str(), stderr);
+    if (!model->ok()) {
         std::fprintf(stderr,
                      "csmp: %zu error%s; the deck was not run (PROBLEM CANNOT BE EXECUTED)\n",
-                     model.error_count(), model.error_count() == 1 ? "" : "s");
+                     model->error_count(), model->error_count() == 1 ? "" : "s");
         code = kModelError;
         return std::nullopt;
     }
@@ -172,16 +179,12 @@ int fn_command(const std::string& path, const Loading& how, const std::string& n
     int code = kOk;
     auto model = load(path, how, code);
     if (!model) return code;
-    std::string why;
-    const auto value = model->evaluate(name, args, why);
-    if (!value) {
-        std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
-        // An endless loop or a bad subscript is a runtime failure; a wrong call is usage.
-        const bool runtime = why.find("looks endless") != std::string::npos ||
-                             why.find("subscript") != std::string::npos;
-        return runtime ? kRuntimeFailure : kUsage;
+    const auto e = model->evaluate(name, args);
+    if (!e.value) {
+        std::fprintf(stderr, "csmp: error: %s\n", e.why.c_str());
+        return e.runtime_failure ? kRuntimeFailure : kUsage;
     }
-    std::printf("%s\n", csmp::output::exact(*value).c_str());
+    std::printf("%s\n", csmp::output::exact(*e.value).c_str());
     return kOk;
 }
 
@@ -196,20 +199,12 @@ int sort_command(const std::string& path, const Loading& how) {
 // `csmp explain DECK [--dot]`: why each statement stands where the sort put it (also for a
 // deck that failed on an algebraic loop: then exit 65 after the explanation).
 int explain_command(const std::string& path, const Loading& how, bool dot) {
-    std::string why;
-    const auto text = csmp::io::read_text_file(path, why);
-    if (!text) {
-        std::fprintf(stderr, "csmp: error: cannot read deck '%s': %s\n", path.c_str(), why.c_str());
-        return kIoError;
-    }
-    csmp::TranslateOptions options;
-    options.read_disk = true;
-    options.fortran = how.fortran;
-    options.limits = how.limits;
-    const auto model = csmp::Model::translate(*text, path, options);
-    std::fputs(model.messages_text(false).c_str(), stderr);
-    std::fputs((dot ? csmp::explain_dot(model) : csmp::explain_text(model)).c_str(), stdout);
-    return model.ok() ? kOk : kModelError;
+    int code = kOk;
+    const auto model = translate(path, how, code);
+    if (!model) return code;
+    std::fputs(model->messages_text(false).c_str(), stderr);
+    std::fputs((dot ? csmp::explain_dot(*model) : csmp::explain_text(*model)).c_str(), stdout);
+    return model->ok() ? kOk : kModelError;
 }
 
 // `csmp trace DECK`: the first run's passes, one line each.

@@ -168,10 +168,11 @@ TEST(Api, ARunStopsWhenItsCancelFlagIsSetAndKeepsItsRows) {
 
 TEST(Api, EvaluateAndSortListing) {
     const auto model = csmp::Model::translate(kDeck, "d.csmp");
-    std::string why;
-    EXPECT_EQ(model.evaluate("amax1", {1.0, 4.0, 2.0}, why), 4.0);
-    EXPECT_FALSE(model.evaluate("NOSUCH", {1.0}, why));
-    EXPECT_NE(why.find("NOSUCH"), std::string::npos);
+    EXPECT_EQ(model.evaluate("amax1", {1.0, 4.0, 2.0}).value, 4.0);
+    const auto none = model.evaluate("NOSUCH", {1.0});
+    EXPECT_FALSE(none.value);
+    EXPECT_FALSE(none.runtime_failure);
+    EXPECT_NE(none.why.find("NOSUCH"), std::string::npos);
     EXPECT_EQ(model.sort_listing().rfind("OUTPUT VARIABLE SEQUENCE\n", 0), 0U);
     const auto broken = csmp::Model::translate("      Y = (1.0\nEND\n", "b.csmp");
     EXPECT_EQ(broken.run().status, csmp::RunStatus::ModelError);

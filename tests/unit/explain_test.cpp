@@ -32,9 +32,12 @@ bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
-// The `dot` program, when the machine has Graphviz: the graph must be valid DOT.
+// Graphviz's `dot` (tools/setup installs it) must accept the graph: valid DOT.
 bool dot_accepts(const std::string& graph) {
-    if (std::system("command -v dot > /dev/null 2>&1") != 0) return true; // not installed
+    if (std::system("command -v dot > /dev/null 2>&1") != 0) {
+        ADD_FAILURE() << "no Graphviz `dot` on this machine (tools/setup installs graphviz)";
+        return false;
+    }
     const auto path =
         std::filesystem::temp_directory_path() / ("explain_" + std::to_string(::getpid()) + ".dot");
     std::ofstream(path) << graph;

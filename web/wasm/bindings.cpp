@@ -44,6 +44,15 @@ json messages_json(const std::vector<csmp::Message>& list) {
     return out;
 }
 
+// {name: value, ...} from parallel lists of names and values (a run's columns, a pass's values).
+template <typename T>
+json by_name(const std::vector<std::string>& names, const std::vector<T>& values) {
+    json out = json::object();
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+        out[names[i]] = values[i];
+    return out;
+}
+
 // A request's deck, file set and overrides, translated.
 csmp::Model translate_request(const json& req) {
     csmp::TranslateOptions options;
@@ -127,9 +136,6 @@ std::string run(const std::string& request) {
             diagnostics.push_back(m);
         json runs = json::array();
         for (const auto& r : result.runs) {
-            json columns = json::object();
-            for (std::size_t i = 0; i < r.names.size(); ++i)
-                columns[r.names[i]] = r.columns[i];
             runs.push_back({{"number", r.number},
                             {"title", r.title},
                             {"family", r.family},
@@ -138,7 +144,7 @@ std::string run(const std::string& request) {
                             {"printed", r.printed},
                             {"stairs", r.stairs},
                             {"time", r.time},
-                            {"columns", columns},
+                            {"columns", by_name(r.names, r.columns)},
                             {"finish_variable", r.finish_variable},
                             {"finish_value", r.finish_value},
                             {"steps", r.steps},
@@ -179,9 +185,6 @@ std::string trace(const std::string& request) {
         const std::string text = csmp::trace_text(t);
         json passes = json::array();
         for (const auto& p : t.passes) {
-            json values = json::object();
-            for (std::size_t i = 0; i < t.variables.size() && i < p.values.size(); ++i)
-                values[t.variables[i]] = p.values[i];
             passes.push_back({{"pass", p.pass},
                               {"time", p.time},
                               {"keep", p.keep},
@@ -189,7 +192,7 @@ std::string trace(const std::string& request) {
                               {"step", p.step},
                               {"committed", p.committed},
                               {"fired", p.fired},
-                              {"values", values}});
+                              {"values", by_name(t.variables, p.values)}});
         }
         return json{{"ok", t.ok},
                     {"diagnostics", messages_json(model.messages())},
