@@ -87,7 +87,16 @@ file(GLOB CSMP_CORE_SOURCES CONFIGURE_DEPENDS
   interpreter/cards/*.cpp interpreter/diag/*.cpp interpreter/ast/*.cpp interpreter/parse/*.cpp
   interpreter/sema/*.cpp interpreter/sort/*.cpp interpreter/lower/*.cpp interpreter/run/*.cpp
   interpreter/output/*.cpp interpreter/pipeline/*.cpp interpreter/fortran/*.cpp interpreter/io/*.cpp
-  interpreter/explain/*.cpp stdlib/*.cpp)
+  interpreter/explain/*.cpp interpreter/native/*.cpp stdlib/*.cpp)
+
+# Compile mode's generated sources start with the inline blocks and the calling convention,
+# verbatim (interpreter/native/prelude.hpp): pasted into a source file here.
+file(READ stdlib/inline_blocks.hpp CSMP_PRELUDE_BLOCKS)
+file(READ interpreter/native/abi.hpp CSMP_PRELUDE_ABI)
+configure_file(cmake/native_prelude.cpp.in ${CMAKE_BINARY_DIR}/generated/native_prelude.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  stdlib/inline_blocks.hpp interpreter/native/abi.hpp cmake/native_prelude.cpp.in)
+list(APPEND CSMP_CORE_SOURCES ${CMAKE_BINARY_DIR}/generated/native_prelude.cpp)
 
 add_library(csmp_core STATIC ${CSMP_CORE_SOURCES})
 target_include_directories(csmp_core PUBLIC interpreter ${CMAKE_SOURCE_DIR})

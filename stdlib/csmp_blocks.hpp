@@ -2,17 +2,12 @@
 // the registry (registry.cpp) lists them with their argument counts.
 #pragma once
 
+#include "stdlib/inline_blocks.hpp" // LIMIT, INSW, FCNSW, QNTZR, DEADSP, COMPAR, STEP, RAMP, IMPULS, ZHOLD
 #include "stdlib/registry.hpp"
 
 namespace csmp::stdlib::blocks {
 
 // --- switching and limiting (§6.3): no memory --------------------------------------------
-double limit(const double* a, int n);            // LIMIT(P1,P2,X)
-double insw(const double* a, int n);             // INSW(X1,X2,X3)
-double fcnsw(const double* a, int n);            // FCNSW(X1,X2,X3,X4)
-double qntzr(const double* a, int n);            // QNTZR(P,X)
-double deadsp(const double* a, int n);           // DEADSP(P1,P2,X)
-double compar(const double* a, int n);           // COMPAR(X1,X2)
 void outsw(const double* a, int n, double* out); // Y1,Y2=OUTSW(X1,X2)
 double and_(const double* a, int n);
 double nand(const double* a, int n);
@@ -24,10 +19,7 @@ double equiv(const double* a, int n);
 double pick(const double* a, int n); // C > 0 ? A : B
 
 // --- signal sources (§6.4): functions of TIME (the last argument) --------------------------
-double step(const double* a, int n);   // STEP(P)
-double ramp(const double* a, int n);   // RAMP(P)
-double sine(const double* a, int n);   // SINE(P1,P2,P3)
-double impuls(const double* a, int n); // IMPULS(P1,P2)
+double sine(const double* a, int n); // SINE(P1,P2,P3)
 double step_switch(const double* a, const double* cells, double after);
 double impuls_switch(const double* a, const double* cells, double after);
 double pulse_switch(const double* a, const double* cells, double after);

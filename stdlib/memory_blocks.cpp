@@ -1,20 +1,13 @@
 // Memory functions (csmp-language.md §6.1, §6.4): their cells keep values between passes and
 // change only in KEEP=1 passes (decisions.md D2), so Runge-Kutta stage passes cannot corrupt
 // them. Arguments are as written, then the implicit TIME/DELT the registry row asks for.
+// ZHOLD is inline (inline_blocks.hpp).
 #include "stdlib/csmp_blocks.hpp"
 
 #include <cmath>
 #include <cstdint>
 
 namespace csmp::stdlib::blocks {
-
-// Y = ZHOLD(X1, X2): zero-order hold. In a KEEP=1 pass with X1 > 0, X2 is sampled: Y = X2 and
-// X2 is held; in every other pass Y is the value held (so the TIME-0 initialisation pass, where
-// IMPULS also fires, samples nothing). Y(0) = 0 until the first sample.  cells: [held]
-double zhold(const double* a, int, double* c, const Pass& p) {
-    if (a[0] > 0.0 && p.commit) c[0] = a[1];
-    return c[0];
-}
 
 // Y = DERIV(IC, X): dX/dt by the difference quotient over the last accepted step,
 //   Y = (X - X_prev)/(TIME - T_prev),  Y(0) = IC.   cells: [X_prev, T_prev, Y_prev]

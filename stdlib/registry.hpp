@@ -12,6 +12,8 @@
 //    math is written once against BlockEmitter, which the lowering stage implements.
 #pragma once
 
+#include "stdlib/inline_blocks.hpp" // Pass
+
 #include <deque>
 #include <string_view>
 
@@ -31,12 +33,6 @@ using NextSwitchFn = double (*)(const double* args, const double* cells, double 
 
 // Several results at once: out[0..outputs-1].
 using MultiFn = void (*)(const double* args, int n, double* out);
-
-// What a memory function learns about the pass it runs in.
-struct Pass {
-    bool first = false;  // the initialisation pass at TIME 0: cells may be seeded
-    bool commit = false; // a KEEP=1 pass: cells may change (never in stage passes, D2)
-};
 
 // A memory function: args as for PureFn; `cells` are this instance's own memory.
 using MemoryFn = double (*)(const double* args, int n, double* cells, const Pass& pass);

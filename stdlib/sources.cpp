@@ -1,43 +1,16 @@
 // Signal sources (csmp-language.md §6.4). The lowering appends TIME as the last argument.
+// STEP, RAMP and IMPULS are inline (inline_blocks.hpp).
 #include "stdlib/csmp_blocks.hpp"
 
 #include <cmath>
 
 namespace csmp::stdlib::blocks {
 
-// Y = STEP(P):  Y = 0 for TIME < P;  Y = 1 for TIME >= P.
-double step(const double* a, int) {
-    return a[1] >= a[0] ? 1.0 : 0.0;
-}
-
-// Y = RAMP(P):  Y = 0 for TIME < P;  Y = TIME - P for TIME >= P.
-double ramp(const double* a, int) {
-    return a[1] >= a[0] ? a[1] - a[0] : 0.0;
-}
-
 // Y = SINE(P1,P2,P3):  Y = 0 for TIME < P1;  Y = sin(P2*(TIME-P1) + P3) for TIME >= P1.
 // P1 delay, P2 angular frequency (rad per unit time), P3 phase (rad).
 double sine(const double* a, int) {
     const double t = a[3];
     return t >= a[0] ? std::sin(a[1] * (t - a[0]) + a[2]) : 0.0;
-}
-
-} // namespace csmp::stdlib::blocks
-
-namespace csmp::stdlib::blocks {
-
-// Y = IMPULS(P1, P2): an impulse train starting at P1 with period P2 (a single impulse when
-// P2 <= 0): Y = 1 in a KEEP=1 pass, or a pass at TIME 0, whose TIME is within 1e-6*DELT of
-// P1 + k*P2 (decisions.md D3); else 0. Stage passes never see it, so samplers triggered by it
-// fire once per instant whatever the method. Args: P1, P2, TIME, DELT, KEEP.
-double impuls(const double* a, int) {
-    const double p1 = a[0], p2 = a[1], t = a[2], delt = a[3], keep = a[4];
-    if (keep != 1.0 && t != 0.0) return 0.0;
-    const double tol = 1e-6 * delt;
-    if (t < p1 - tol) return 0.0;
-    if (p2 <= 0.0) return std::fabs(t - p1) <= tol ? 1.0 : 0.0;
-    const double k = std::round((t - p1) / p2);
-    return std::fabs(t - (p1 + k * p2)) <= tol ? 1.0 : 0.0;
 }
 
 } // namespace csmp::stdlib::blocks

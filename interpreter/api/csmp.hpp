@@ -59,6 +59,22 @@ struct TranslateOptions {
     bool fortran = false;   // the deck's own FUNCTIONs even under *CSMP NATIVE (--fortran)
     std::map<std::string, double> set; // NAME=VALUE for every run (names in any case)
     Limits limits;                     // budgets of translation and of every run
+    // Compile mode (`csmp run --compile`): the lowered programs are translated to C++,
+    // compiled by the system's compiler (CSMP_CXX, else c++), cached and loaded; runs then
+    // give the same output, faster. When that cannot be done a warning says why and the deck
+    // runs interpreted. `compile_cache`: the cache folder ("" = CSMP_CACHE_DIR, else
+    // $XDG_CACHE_HOME/csmp/native, else ~/.cache/csmp/native).
+    bool compile = false;
+    std::string compile_cache;
+};
+
+// What compile mode did for a model (Model::compiled()).
+struct CompileReport {
+    bool compiled = false;   // the model runs as native code
+    bool cached = false;     // its library was in the cache: nothing was compiled
+    double milliseconds = 0; // generating, compiling and loading
+    std::string library;     // the shared library's path
+    std::size_t programs = 0, instructions = 0;
 };
 
 // A PARAMETER, CONSTANT or INCON value of the deck's first run, where it is written.
@@ -173,6 +189,8 @@ class Model {
     [[nodiscard]] std::size_t run_count() const;
     [[nodiscard]] std::vector<DataValue> parameters() const;
     [[nodiscard]] std::string sort_listing() const; // OUTPUT VARIABLE SEQUENCE (`csmp sort`)
+    // Compile mode's result (TranslateOptions::compile); compiled is false when interpreted.
+    [[nodiscard]] CompileReport compiled() const;
 
     // Runs every run of the deck. Thread-safe; a Model that is not ok() gives ModelError.
     [[nodiscard]] Result run(const RunOptions& options = {}) const;

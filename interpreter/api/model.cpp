@@ -44,6 +44,8 @@ pipeline::Options stage_options(const TranslateOptions& o) {
         p.set[upper(name)] = value;
     p.limits = o.limits;
     p.native = api::bundled_module;
+    p.compile = o.compile;
+    p.compile_options.cache_dir = o.compile_cache;
     return p;
 }
 
@@ -96,6 +98,19 @@ std::string Model::messages_text(bool notes) const {
         out += m.formatted;
     }
     return out + diag::dropped_line(t_->sink);
+}
+
+CompileReport Model::compiled() const {
+    CompileReport r;
+    if (!t_->native) return r;
+    const auto& n = *t_->native;
+    r.compiled = true;
+    r.cached = n.cached;
+    r.milliseconds = n.milliseconds;
+    r.library = n.library_path;
+    r.programs = n.programs;
+    r.instructions = n.instructions;
+    return r;
 }
 
 std::vector<DataValue> Model::parameters() const {

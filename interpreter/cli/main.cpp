@@ -41,6 +41,7 @@ struct Loading {
     bool show_notes = false;           // `csmp check` prints notes too
     std::map<std::string, double> set; // --set NAME=VALUE
     csmp::diag::Limits limits;         // --max-steps, --loop-budget
+    bool compile = false;              // --compile: run as native code
 };
 
 // SIGINT and SIGTERM stop a run at the end of its current step; its output is then finished
@@ -77,6 +78,7 @@ std::optional<csmp::Model> translate(const std::string& path, const Loading& how
     options.fortran = how.fortran;
     options.set = how.set;
     options.limits = how.limits;
+    options.compile = how.compile;
     return csmp::Model::translate(*text, path, options);
 }
 
@@ -148,6 +150,12 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
     const auto result = model->run(options);
 
     if (files.stats) {
+        if (const auto c = model->compiled(); c.compiled) {
+            std::fprintf(stderr,
+                         "csmp: compiled: %zu programs, %zu instructions, %.1f ms (%s), %s\n",
+                         c.programs, c.instructions, c.milliseconds,
+                         c.cached ? "from the cache" : "compiled now", c.library.c_str());
+        }
         for (const auto& r : result.runs)
             std::fputs(stats_line(r).c_str(), stderr);
     }
@@ -262,6 +270,11 @@ int main(int argc, char** argv) {
     run->add_flag("--locate-finish", files.locate_finish,
                   "end a run at the FINISH crossing, located within DELMIN, not at the end of "
                   "the step that meets it (as CSMP does); the crossing time is noted");
+    run->add_flag("--compile", how.compile,
+                  "translate the deck to C++, compile it with the system compiler (CSMP_CXX, "
+                  "else c++; cached in CSMP_CACHE_DIR or ~/.cache/csmp/native) and run it as "
+                  "native code: the same output, faster; interpreted, with a warning, when it "
+                  "cannot be compiled");
     run->add_flag("--stats", files.stats,
                   "print per run: method, steps taken and rejected, passes, wall time");
     run->add_option("--set", sets,

@@ -91,7 +91,7 @@ class Recorder {
         const lower::Program& p = lm_.dynamic;
         for (std::size_t pc = 0; pc < p.code.size(); ++pc) {
             const lower::Instr& i = p.code[pc];
-            if (i.op != lower::Op::CallMem) continue;
+            if (i.op != lower::Op::CallMem && i.op != lower::Op::Zhold) continue;
             const stdlib::MemoryFn fn = p.memfns[i.c];
             for (const auto& b : stdlib::all()) {
                 if (!b.memory || b.memory->fn != fn) continue;

@@ -1,4 +1,5 @@
 #include "lower/lowering.hpp"
+#include "lower/specialise.hpp"
 
 #include "sema/expr_walk.hpp"
 #include "sema/user_blocks.hpp"
@@ -1414,7 +1415,9 @@ LoweredModel lower_model(const sema::Model& model, const sema::SortedModel& sort
                          const diag::Limits& limits) {
     Lowerer l(model, sorted, symbols, sink, limits);
     l.set_subprograms(subprograms);
-    return l.run();
+    LoweredModel m = l.run();
+    specialise(m);
+    return m;
 }
 
 } // namespace csmp::lower

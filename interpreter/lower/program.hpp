@@ -6,6 +6,8 @@
 #pragma once
 
 #include "fortran/subprogram.hpp"
+#include "native/abi.hpp"
+#include "stdlib/inline_blocks.hpp"
 #include "stdlib/registry.hpp"
 
 #include <cstdint>
@@ -53,19 +55,30 @@ using Slot = std::uint32_t;
     OP(StoreIndexed, "element INT(v[b]) of array c = v[a]")                                        \
     OP(CallSub, "CALL SUBROUTINE c of the deck (v[args[b..b+n-1]], by reference)")                 \
     OP(Debug, "CALL DEBUG(N=v[b], T=v[c]): dump the variables; its count is in v[a]")              \
-    OP(Write, "WRITE v[args[b..b+n-1]] with FORMAT c")
+    OP(Write, "WRITE v[args[b..b+n-1]] with FORMAT c")                                             \
+    OP(Zhold, "v[a] = ZHOLD(v[args[b]], v[args[b+1]]), its held value in cell v[args[b+2]]")
 
+// Then one instruction per inline block (stdlib/inline_blocks.hpp): v[a] = block(v[args[b..]]),
+// n arguments; a Call of that block is rewritten to it after lowering (lower/specialise.hpp).
 enum class Op : std::uint8_t {
 #define CSMP_OP_ENUM(name, doc) name,
     CSMP_OPCODES(CSMP_OP_ENUM)
 #undef CSMP_OP_ENUM
+#define CSMP_BLOCK_ENUM(name, fn, n) name,
+        CSMP_INLINE_BLOCKS(CSMP_BLOCK_ENUM)
+#undef CSMP_BLOCK_ENUM
 };
+
+// Whether `op` is one of the inline blocks' instructions.
+[[nodiscard]] constexpr bool is_inline_block(Op op) {
+    return op > Op::Zhold;
+}
 
 const char* op_name(Op op);
 
 struct Instr {
     Op op = Op::Mov;
-    std::uint8_t n = 0; // argument count of Call
+    std::uint8_t n = 0; // argument count of the calls
     Slot a = 0, b = 0, c = 0;
 };
 
@@ -116,6 +129,10 @@ struct Program {
     std::vector<std::uint32_t> jumps;      // targets of ArithIf and ComputedGoto
 
     std::vector<std::uint32_t> origin; // per instruction: index of the statement it came from
+
+    // Compile mode (interpreter/native): the same program as native code, which the VM then
+    // runs instead of its instructions; null when interpreted.
+    native::Entry native = nullptr;
 };
 
 // A FORTRAN FUNCTION or SUBROUTINE of the deck: its own program over its own (static, Fortran

@@ -79,6 +79,11 @@ std::unique_ptr<Translation> translate(const std::string& source, const std::str
     t->lowered =
         lower::lower_model(t->model, t->sorted, t->symbols, t->sink, &t->functions, options.limits);
     t->ok = !t->sink.has_errors();
+    if (t->ok && options.compile) {
+        std::string why;
+        t->native = native::compile(t->lowered, options.compile_options, why);
+        if (!t->native) t->sink.warning({}, "compile mode: " + why + "; the deck runs interpreted");
+    }
     return t;
 }
 

@@ -8,6 +8,7 @@
 #include "diag/limits.hpp"
 #include "fortran/subprogram.hpp"
 #include "lower/lowering.hpp"
+#include "native/compiler.hpp"
 #include "run/config.hpp"
 #include "sema/checks.hpp"
 #include "sema/model.hpp"
@@ -34,6 +35,9 @@ struct Translation {
     std::vector<fortran::Subprogram> functions; // FORTRAN FUNCTIONs after STOP
     diag::Limits limits;                        // the budgets it was translated under
     std::map<std::string, double> set;          // the overrides it was translated with
+    // Compile mode: the library the programs' native code lives in (after `lowered`, so it is
+    // unloaded first).
+    std::optional<native::Compiled> native;
     bool ok = false;
 
     Translation(std::string file, std::size_t keep) : sink(std::move(file), keep) {}
@@ -45,6 +49,10 @@ struct Options {
     bool fortran = false;   // --fortran: the deck's own FUNCTIONs even under *CSMP NATIVE
     std::map<std::string, double> set; // --set NAME=VALUE for every run (upper-case names)
     diag::Limits limits;               // budgets of translation and of every run
+    // Compile mode (--compile): the lowered programs compiled to native code; when that
+    // cannot be done, a warning says why and the deck is interpreted.
+    bool compile = false;
+    native::CompileOptions compile_options;
 
     // A bundled native module by name (upper case): registers it (once) and gives the names
     // of its functions, or nothing when csmp has no such module.

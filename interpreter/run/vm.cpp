@@ -10,18 +10,10 @@ namespace csmp::run {
 namespace {
 using lower::kMaxCallArgs; // the lowering refuses calls with more arguments
 
-// INTEGER ** INTEGER: 1/(b**|e|) truncates to 0 for a negative exponent unless |b| = 1.
 // A call's arguments, from the slots `list` names, into one buffer.
 inline void gather(double* buf, const double* v, const lower::Slot* list, int n) {
     for (int k = 0; k < n; ++k)
         buf[k] = v[list[k]];
-}
-
-double integer_power(double b, double e) {
-    if (e >= 0) return std::pow(b, e);
-    if (b == 1.0) return 1.0;
-    if (b == -1.0) return std::fmod(e, 2.0) == 0.0 ? 1.0 : -1.0;
-    return b == 0.0 ? HUGE_VAL : 0.0;
 }
 
 double table_lookup(const lower::TableSite& site, double x, Machine& m, bool commit) {
@@ -59,10 +51,8 @@ inline bool jump(const lower::Program& p, std::size_t& pc, std::uint32_t target,
     return true;
 }
 
-} // namespace
-
-// The rarely run instructions, out of the hot loop's way (its switch stays compact).
-// False when the pass must stop (a subscript outside its array).
+// The rarely run instructions, out of the hot loop's way. False when the pass must stop (a
+// subscript outside its array).
 [[gnu::noinline]] bool execute_rare(const lower::Program& p, const lower::Instr& i, Machine& m) {
     using lower::Op;
     double* v = m.v;
@@ -104,124 +94,156 @@ inline bool jump(const lower::Program& p, std::size_t& pc, std::uint32_t target,
     return true;
 }
 
-void execute(const lower::Program& p, Machine& m) {
+// CALL of a SUBROUTINE, or a reference to a FUNCTION, of the deck. No recursion (refused at
+// translation), so each subprogram's slots are its frame; arguments by reference as
+// copy-in/copy-out (lower::Function). False when the pass must stop.
+[[gnu::noinline]] bool call_subprogram(const lower::Program& p, std::size_t pc,
+                                       const lower::Instr& i, Machine& m) {
+    double* v = m.v;
+    const lower::Function& f = (*m.functions)[i.c];
+    const lower::Slot* list = p.args.data() + i.b;
+    for (std::size_t k = 0; k < i.n; ++k)
+        std::copy_n(v + list[k], f.sizes[k], v + f.params[k]);
+    execute(f.code, m);
+    for (std::size_t k = 0; k < i.n; ++k) {
+        if (f.writes[k]) std::copy_n(v + f.params[k], f.sizes[k], v + list[k]);
+    }
+    if (i.op == lower::Op::CallDeck) v[i.a] = v[f.result];
+    if (m.runaway) { // the outermost caller names the statement
+        m.runaway_caller = &p;
+        m.runaway_caller_pc = static_cast<std::uint32_t>(pc);
+        return false;
+    }
+    return !m.bad_array;
+}
+
+// The end of an IMPL loop's statements: plain substitution Y <- FOFY until
+// |FOFY - Y| <= ERRB * max(|Y|, 1); unless converged, back to the loop's first statement.
+bool implicit_loop(const lower::Program& p, std::size_t& pc, const lower::Instr& i, Machine& m,
+                   const stdlib::Pass& pass) {
+    double* v = m.v;
+    const lower::ImplicitLoopInfo& loop = p.loops[i.c];
+    const double y = v[loop.y], f = v[loop.fofy];
+    const bool converged = std::fabs(f - y) <= v[loop.errb] * std::max(std::fabs(y), 1.0);
+    v[loop.y] = f;
+    if (converged) {
+        v[loop.counter] = 0;
+        if (pass.commit || pass.first) v[loop.guess] = f; // stage passes leave it
+    } else if (++v[loop.counter] >= lower::kMaxImplicitIterations) {
+        v[loop.counter] = 0;
+        m.failed_loop = static_cast<int>(i.c);
+        m.failed_program = &p;
+    } else {
+        return jump(p, pc, loop.start, m); // the loop's first statement next
+    }
+    return true;
+}
+
+// One instruction of `p` at `pc`, for compiled code: the next instruction, or -1 when the pass
+// stops.
+long execute_one(const lower::Program& p, std::size_t pc, Machine& m) {
     using lower::Op;
     double* v = m.v;
     const lower::Slot* args = p.args.data();
     const stdlib::Pass pass{m.first_pass, v[lower::kKeepSlot] == 1.0};
+    const lower::Instr* i = &p.code[pc];
+    switch (i->op) {
+#define CASE(name) case Op::name:
+#define NEXT return static_cast<long>(pc) + 1
+#define STOP return -1
+#include "run/vm_instructions.inc"
+#undef CASE
+#undef NEXT
+#undef STOP
+    }
+    return static_cast<long>(pc) + 1;
+}
+
+// Compiled code's way back into the VM (native/abi.hpp).
+long native_slow(native::Context* cx, unsigned pc) {
+    return execute_one(*static_cast<const lower::Program*>(cx->program), pc,
+                       *static_cast<Machine*>(cx->machine));
+}
+void native_out_of_budget(native::Context* cx, unsigned pc) {
+    out_of_budget(*static_cast<const lower::Program*>(cx->program), pc,
+                  *static_cast<Machine*>(cx->machine));
+}
+
+static_assert(std::is_same_v<native::PureFn, stdlib::PureFn>);
+static_assert(std::is_same_v<native::MemoryFn, stdlib::MemoryFn>);
+static_assert(std::is_same_v<native::MultiFn, stdlib::MultiFn>);
+
+void run_native(const lower::Program& p, Machine& m) {
+    native::Context cx;
+    cx.v = m.v;
+    cx.fns = p.fns.data();
+    cx.memfns = p.memfns.data();
+    cx.multifns = p.multifns.data();
+    cx.budget = &m.budget;
+    cx.first = m.first_pass;
+    cx.commit = m.v[lower::kKeepSlot] == 1.0;
+    cx.slow = &native_slow;
+    cx.out_of_budget = &native_out_of_budget;
+    cx.program = &p;
+    cx.machine = &m;
+    p.native(&cx);
+}
+
+} // namespace
+
+void execute(const lower::Program& p, Machine& m) {
+    using lower::Op;
+    if (p.native) {
+        run_native(p, m);
+        return;
+    }
+    double* v = m.v;
+    const lower::Slot* args = p.args.data();
+    const stdlib::Pass pass{m.first_pass, v[lower::kKeepSlot] == 1.0};
+    const lower::Instr* const code = p.code.data();
     const std::size_t size = p.code.size();
-    for (std::size_t pc = 0; pc < size; ++pc) {
-        const lower::Instr& i = p.code[pc];
-        switch (i.op) {
-        case Op::Mov: v[i.a] = v[i.b]; break;
-        case Op::Add: v[i.a] = v[i.b] + v[i.c]; break;
-        case Op::Sub: v[i.a] = v[i.b] - v[i.c]; break;
-        case Op::Mul: v[i.a] = v[i.b] * v[i.c]; break;
-        case Op::Div: v[i.a] = v[i.b] / v[i.c]; break;
-        case Op::Pow: v[i.a] = std::pow(v[i.b], v[i.c]); break;
-        case Op::IDiv: v[i.a] = std::trunc(v[i.b] / v[i.c]); break;
-        case Op::IPow: v[i.a] = integer_power(v[i.b], v[i.c]); break;
-        case Op::Lt: v[i.a] = v[i.b] < v[i.c] ? 1.0 : 0.0; break;
-        case Op::Le: v[i.a] = v[i.b] <= v[i.c] ? 1.0 : 0.0; break;
-        case Op::Eq: v[i.a] = v[i.b] == v[i.c] ? 1.0 : 0.0; break;
-        case Op::Ne: v[i.a] = v[i.b] != v[i.c] ? 1.0 : 0.0; break;
-        case Op::Gt: v[i.a] = v[i.b] > v[i.c] ? 1.0 : 0.0; break;
-        case Op::Ge: v[i.a] = v[i.b] >= v[i.c] ? 1.0 : 0.0; break;
-        case Op::And: v[i.a] = v[i.b] != 0.0 && v[i.c] != 0.0 ? 1.0 : 0.0; break;
-        case Op::Or: v[i.a] = v[i.b] != 0.0 || v[i.c] != 0.0 ? 1.0 : 0.0; break;
-        case Op::Not: v[i.a] = v[i.b] == 0.0 ? 1.0 : 0.0; break;
-        case Op::Trunc: v[i.a] = std::trunc(v[i.b]); break;
-        case Op::Jump:
-            if (!jump(p, pc, i.b, m)) return;
-            break;
-        case Op::JumpIfFalse:
-            if (v[i.a] == 0.0 && !jump(p, pc, i.b, m)) return;
-            break;
-        case Op::ArithIf: {
-            const double x = v[i.a];
-            if (!jump(p, pc, p.jumps[i.b + (x < 0.0 ? 0 : x == 0.0 ? 1 : 2)], m)) return;
-            break;
-        }
-        case Op::ComputedGoto: {
-            const double k = std::trunc(v[i.a]);
-            if (k >= 1 && k <= i.n) {
-                if (!jump(p, pc, p.jumps[i.b + static_cast<std::size_t>(k) - 1], m)) return;
-            }
-            break;
-        }
-        case Op::CallDeck:
-        case Op::CallSub: {
-            // No recursion (refused at translation), so each subprogram's slots are its frame.
-            // By reference as copy-in/copy-out (lower::Function).
-            const lower::Function& f = (*m.functions)[i.c];
-            const lower::Slot* list = args + i.b;
-            for (std::size_t k = 0; k < i.n; ++k)
-                std::copy_n(v + list[k], f.sizes[k], v + f.params[k]);
-            execute(f.code, m);
-            for (std::size_t k = 0; k < i.n; ++k) {
-                if (f.writes[k]) std::copy_n(v + f.params[k], f.sizes[k], v + list[k]);
-            }
-            if (i.op == Op::CallDeck) v[i.a] = v[f.result];
-            if (m.runaway) { // the outermost caller names the statement
-                m.runaway_caller = &p;
-                m.runaway_caller_pc = static_cast<std::uint32_t>(pc);
-                return;
-            }
-            if (m.bad_array) return;
-            break;
-        }
-        case Op::LoadIndexed:
-        case Op::StoreIndexed:
-        case Op::Debug:
-        case Op::Write:
-            if (!execute_rare(p, i, m)) return; // a bad subscript ends the pass
-            break;
-        case Op::Neg: v[i.a] = -v[i.b]; break;
-        case Op::Call: {
-            double buf[kMaxCallArgs];
-            gather(buf, v, args + i.b, i.n);
-            v[i.a] = p.fns[i.c](buf, i.n);
-            break;
-        }
-        case Op::CallMem: {
-            double buf[kMaxCallArgs];
-            gather(buf, v, args + i.b, i.n);
-            v[i.a] = p.memfns[i.c](buf, i.n, v + args[i.b + i.n], pass); // cells follow
-            break;
-        }
-        case Op::CallMulti: {
-            double buf[kMaxCallArgs];
-            gather(buf, v, args + i.b, i.n);
-            p.multifns[i.c](buf, i.n, v + i.a);
-            break;
-        }
-        case Op::CallTable: v[i.a] = table_lookup(p.sites[i.c], v[i.b], m, pass.commit); break;
-        case Op::InitState:
-            if (m.first_pass) v[i.a] = v[i.b];
-            break;
-        case Op::ResetState:
-            if (pass.commit && v[i.b] > 0.0) v[i.a] = v[i.c];
-            break;
-        case Op::ImplicitLoop: {
-            // Plain substitution Y <- FOFY until |FOFY - Y| <= ERRB * max(|Y|, 1).
-            const lower::ImplicitLoopInfo& loop = p.loops[i.c];
-            const double y = v[loop.y], f = v[loop.fofy];
-            const bool converged = std::fabs(f - y) <= v[loop.errb] * std::max(std::fabs(y), 1.0);
-            v[loop.y] = f;
-            if (converged) {
-                v[loop.counter] = 0;
-                if (pass.commit || pass.first) v[loop.guess] = f; // stage passes leave it
-            } else if (++v[loop.counter] >= lower::kMaxImplicitIterations) {
-                v[loop.counter] = 0;
-                m.failed_loop = static_cast<int>(i.c);
-                m.failed_program = &p;
-            } else {
-                if (!jump(p, pc, loop.start, m)) return; // the loop's first statement next
-            }
-            break;
-        }
+    std::size_t pc = 0;
+    const lower::Instr* i = code;
+#if defined(__GNUC__)
+    // Threaded dispatch (GCC's labels as values): every handler ends in its own indirect jump
+    // to the next one, which the branch predictor learns per handler, and there is no bounds
+    // check of the opcode.
+    static const void* const handlers[] = {
+#define CSMP_OP_LABEL(name, doc) &&L_##name,
+        CSMP_OPCODES(CSMP_OP_LABEL)
+#undef CSMP_OP_LABEL
+#define CSMP_BLOCK_LABEL(name, fn, n) &&L_##name,
+            CSMP_INLINE_BLOCKS(CSMP_BLOCK_LABEL)
+#undef CSMP_BLOCK_LABEL
+    };
+#define DISPATCH()                                                                                 \
+    do {                                                                                           \
+        if (pc >= size) return;                                                                    \
+        i = code + pc;                                                                             \
+        goto* handlers[static_cast<std::size_t>(i->op)];                                           \
+    } while (0)
+#define CASE(name) L_##name:
+#define NEXT                                                                                       \
+    ++pc;                                                                                          \
+    DISPATCH()
+#define STOP return
+    DISPATCH();
+#include "run/vm_instructions.inc"
+#undef DISPATCH
+#else
+    for (; pc < size; ++pc) {
+        i = code + pc;
+        switch (i->op) {
+#define CASE(name) case Op::name:
+#define NEXT break
+#define STOP return
+#include "run/vm_instructions.inc"
         }
     }
+#endif
+#undef CASE
+#undef NEXT
+#undef STOP
 }
 
 } // namespace csmp::run
