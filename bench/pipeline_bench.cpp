@@ -18,6 +18,8 @@
 #include "run/vm.hpp"
 #include "stdlib/registry.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -64,7 +66,7 @@ double ms(Clock::time_point a, Clock::time_point b) {
 class Discard final : public csmp::output::Writer {
   public:
     void begin_run(const csmp::output::RunHeader&) override {}
-    void row(double, const std::vector<double>& v) override { last = v.empty() ? 0 : v[0]; }
+    void row(double, const std::vector<double>& v, csmp::output::RowKind) override { last = v.empty() ? 0 : v[0]; }
     void end_run(const csmp::output::RunEnd&) override {}
     double last = 0;
 };
@@ -177,7 +179,7 @@ int main(int argc, char** argv) {
     auto t1 = Clock::now();
     auto parsed = csmp::parse::parse_cards(cards, sink);
     auto t2 = Clock::now();
-    auto model = csmp::sema::build_model(cards, parsed, csmp::sema::DeckSubprograms{}, sink);
+    auto model = csmp::sema::build_model(cards, parsed, csmp::diag::Limits{}, csmp::sema::DeckSubprograms{}, sink);
     csmp::sema::Symbols symbols;
     auto t3 = Clock::now();
     auto sorted = csmp::sema::check_model(model, symbols, sink);
@@ -206,6 +208,12 @@ int main(int argc, char** argv) {
     std::printf("run                   %8.1f ms  (%ld passes, %.1f ns per statement)\n", ms(t6, t7),
                 outcome.stats.passes, ms(t6, t7) * 1e6 / statement_evals);
     std::printf("total                 %8.1f ms   (last value %.6g)\n", ms(t0, t7), out.last);
+    // The front end per statement: read, parse, build, check, sort, lower and plan.
+    struct rusage ru {};
+    getrusage(RUSAGE_SELF, &ru);
+    std::printf("front end             %8.2f us per statement, peak memory %.0f bytes per "
+                "statement\n",
+                ms(t0, t5) * 1000.0 / n, static_cast<double>(ru.ru_maxrss) * 1024.0 / n);
     if (native) compare_with_native(lowered, n);
 
     return 0;

@@ -435,7 +435,6 @@ void Simulator::rk_stages(const Tableau& tab, double t0, double h,
     } else {
         if (right_limit) pass(t0 + probe, false, PassKind::RightLimit);
         read_derivs(k[0]); // the accepted point's KEEP=1 pass is the first stage (D2)
-        k1_ = k[0];
     }
     for (std::size_t s = 1; s < tab.c.size(); ++s) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -599,7 +598,8 @@ void Simulator::run_variable(const RunConfig& rc, const std::vector<output::Writ
                 step_too_small(time, t, worst_state, out, end);
                 return;
             }
-            k1_saved_ = true; // the retry reuses this point's first stage
+            k1_ = k_[0]; // the retry reuses this point's first stage (copied only now)
+            k1_saved_ = true;
             continue;
         }
         after_switch = at_switch;
