@@ -203,7 +203,7 @@ void execute(const lower::Program& p, Machine& m) {
     const lower::Instr* const code = p.code.data();
     const std::size_t size = p.code.size();
     std::size_t pc = 0;
-    const lower::Instr* i = code;
+    const lower::Instr* i = nullptr;            // the instruction being run
 #if defined(__GNUC__) && !defined(__cppcheck__) // cppcheck reads the portable loop
     // Threaded dispatch (GCC's labels as values): every handler ends in its own indirect jump
     // to the next one, which the branch predictor learns per handler, and there is no bounds
