@@ -142,10 +142,13 @@ if(CSMP_FUZZ)
   target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
 endif()
 
-option(CSMP_BUILD_BENCH "Build the benchmarks in bench/" OFF)
-if(CSMP_BUILD_BENCH)
+# The benchmarks (bench/run runs them): built with everything, so they never stop compiling.
+option(CSMP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+if(CSMP_BUILD_BENCH AND NOT EMSCRIPTEN)
   add_executable(csmp_bench bench/pipeline_bench.cpp)
   target_link_libraries(csmp_bench PRIVATE csmp_core)
+  add_executable(csmp_run_bench bench/run_bench.cpp)
+  target_link_libraries(csmp_run_bench PRIVATE csmp_api)
   # The stiff decks' problems written directly against CVODE (bench/stiff/run compares them).
   enable_language(C)
   foreach(problem robertson vdpol)

@@ -66,7 +66,9 @@ double ms(Clock::time_point a, Clock::time_point b) {
 class Discard final : public csmp::output::Writer {
   public:
     void begin_run(const csmp::output::RunHeader&) override {}
-    void row(double, const std::vector<double>& v, csmp::output::RowKind) override { last = v.empty() ? 0 : v[0]; }
+    void row(double, const std::vector<double>& v, csmp::output::RowKind) override {
+        last = v.empty() ? 0 : v[0];
+    }
     void end_run(const csmp::output::RunEnd&) override {}
     double last = 0;
 };
@@ -179,7 +181,8 @@ int main(int argc, char** argv) {
     auto t1 = Clock::now();
     auto parsed = csmp::parse::parse_cards(cards, sink);
     auto t2 = Clock::now();
-    auto model = csmp::sema::build_model(cards, parsed, csmp::diag::Limits{}, csmp::sema::DeckSubprograms{}, sink);
+    auto model = csmp::sema::build_model(cards, parsed, csmp::diag::Limits{},
+                                         csmp::sema::DeckSubprograms{}, sink);
     csmp::sema::Symbols symbols;
     auto t3 = Clock::now();
     auto sorted = csmp::sema::check_model(model, symbols, sink);

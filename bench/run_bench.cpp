@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string flag = argv[i], value = argv[i + 1];
         if (flag == "--set" && value.find('=') != std::string::npos) {
-            opt.set[value.substr(0, value.find('='))] = std::stod(value.substr(value.find('=') + 1));
+            opt.set[value.substr(0, value.find('='))] =
+                std::stod(value.substr(value.find('=') + 1));
         } else if (flag == "--reps") {
             reps = std::max(1, std::stoi(value));
         } else {
@@ -150,8 +151,8 @@ int main(int argc, char** argv) {
     }
 
     // Compile mode's own cost: into an empty cache, then from it.
-    const auto cache = std::filesystem::temp_directory_path() /
-                       ("csmp_run_bench_" + std::to_string(::getpid()));
+    const auto cache =
+        std::filesystem::temp_directory_path() / ("csmp_run_bench_" + std::to_string(::getpid()));
     opt.compile_cache = cache.string();
     opt.compile = true;
     const auto cold = csmp::Model::load(argv[1], opt);
@@ -206,8 +207,8 @@ int main(int argc, char** argv) {
         if (a.status != csmp::RunStatus::Ok || b.status != csmp::RunStatus::Ok) return 70;
     }
     const double s = median(ts), c = median(tc), i = median(ti);
-    std::printf("deck %s: %ld steps, %ld passes, %zu instructions in DYNAMIC\n", argv[1],
-                run.steps, run.passes, t.lowered.dynamic.code.size());
+    std::printf("deck %s: %ld steps, %ld passes, %zu instructions in DYNAMIC\n", argv[1], run.steps,
+                run.passes, t.lowered.dynamic.code.size());
     std::printf("compile mode: %.0f ms into an empty cache, %.1f ms from the cache\n",
                 cold.compiled().milliseconds, compiled.compiled().milliseconds);
     std::printf("straight-line values equal the simulator's at every print time: %s\n",
