@@ -98,9 +98,19 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   stdlib/inline_blocks.hpp interpreter/native/abi.hpp cmake/native_prelude.cpp.in)
 list(APPEND CSMP_CORE_SOURCES ${CMAKE_BINARY_DIR}/generated/native_prelude.cpp)
 
+# Start-up (docs/performance.md): loading libstdc++ and libfmt as shared libraries costs a
+# process about 3 ms here, twice what the rest of a small deck's run takes. The programs link
+# libstdc++ statically and use fmt header-only (the sanitizer builds keep the shared ones).
+option(CSMP_STATIC_RUNTIME "Link csmp with libstdc++ statically and fmt header-only" ON)
+if(CSMP_STATIC_RUNTIME AND NOT EMSCRIPTEN AND NOT CSMP_SANITIZE)
+  set(CSMP_FMT fmt::fmt-header-only)
+else()
+  set(CSMP_FMT fmt::fmt)
+endif()
+
 add_library(csmp_core STATIC ${CSMP_CORE_SOURCES})
 target_include_directories(csmp_core PUBLIC interpreter ${CMAKE_SOURCE_DIR})
-target_link_libraries(csmp_core PUBLIC Boost::boost fmt::fmt ${CSMP_SUNDIALS_LIBS}
+target_link_libraries(csmp_core PUBLIC Boost::boost ${CSMP_FMT} ${CSMP_SUNDIALS_LIBS}
                                         ${CMAKE_DL_LIBS})
 
 target_compile_definitions(csmp_core PUBLIC CSMP_VERSION="${PROJECT_VERSION}")
@@ -128,6 +138,9 @@ if(EMSCRIPTEN)
 else()
 add_executable(csmp interpreter/cli/main.cpp)
 target_link_libraries(csmp PRIVATE csmp_api CLI11::CLI11)
+if(CSMP_FMT STREQUAL "fmt::fmt-header-only")
+  target_link_options(csmp PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 endif()
 
 

@@ -36,9 +36,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // No contraction into fused multiply-adds and no fast-math: each operation rounds as the VM's
-// does, so compiled and interpreted runs agree to the last bit.
+// does, so compiled and interpreted runs agree to the last bit. --as-needed: the code calls
+// only libm, so loading it does not load libstdc++ (csmp links its own statically).
 const std::vector<std::string> kFlags = {
-    "-std=c++17", "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math", "-w"};
+    "-std=c++17",      "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math",
+    "-Wl,--as-needed", "-w"};
 
 std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
     for (unsigned char c : s) {

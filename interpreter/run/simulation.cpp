@@ -20,6 +20,10 @@ Simulator::Simulator(const lower::LoweredModel& model) : m_(model), v_(model.slo
         if (m_.has(m_.statements[i].name)) producer_.emplace(m_.slot(m_.statements[i].name), i);
     }
     const std::size_t n = m_.states.size();
+    for (const auto& st : m_.states) {
+        state_slots_.push_back(st.state);
+        deriv_slots_.push_back(st.deriv);
+    }
     y0_.resize(n);
     y_.resize(n);
     k_.assign(5, std::vector<double>(n));
@@ -87,15 +91,15 @@ void Simulator::report_table_warnings(const lower::Program& p) {
 
 void Simulator::load_states(const std::vector<double>& y) {
     for (std::size_t i = 0; i < y.size(); ++i)
-        v_[m_.states[i].state] = y[i];
+        v_[state_slots_[i]] = y[i];
 }
 void Simulator::read_states(std::vector<double>& y) const {
     for (std::size_t i = 0; i < y.size(); ++i)
-        y[i] = v_[m_.states[i].state];
+        y[i] = v_[state_slots_[i]];
 }
 void Simulator::read_derivs(std::vector<double>& k) const {
     for (std::size_t i = 0; i < k.size(); ++i)
-        k[i] = v_[m_.states[i].deriv];
+        k[i] = v_[deriv_slots_[i]];
 }
 
 void Simulator::start(const RunConfig& rc) {
@@ -437,13 +441,15 @@ void Simulator::rk_stages(const Tableau& tab, double t0, double h,
         read_derivs(k[0]); // the accepted point's KEEP=1 pass is the first stage (D2)
     }
     for (std::size_t s = 1; s < tab.c.size(); ++s) {
+        // The stage's states, straight into the slots (every term, zero coefficients too, in
+        // order: the sums round as written).
+        const double* a = tab.a[s].data();
         for (std::size_t i = 0; i < n; ++i) {
             double acc = 0;
             for (std::size_t j = 0; j < s; ++j)
-                acc += tab.a[s][j] * k[j][i];
-            y_[i] = y0_[i] + h * acc;
+                acc += a[j] * k[j][i];
+            v_[state_slots_[i]] = y0_[i] + h * acc;
         }
-        load_states(y_);
         const double stage_time = t0 + tab.c[s] * h;
         pass(left_limit && tab.c[s] == 1.0 ? stage_time - probe : stage_time, false,
              PassKind::Stage, static_cast<int>(s) + 1);

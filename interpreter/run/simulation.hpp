@@ -252,6 +252,7 @@ class Simulator {
     std::vector<lower::Slot> range_slots_;
 
     std::vector<Finish> finish_;
+    std::vector<lower::Slot> state_slots_, deriv_slots_; // per state, as in m_.states
     std::vector<double> y0_, y_;
     std::vector<std::vector<double>> k_;
     std::vector<std::vector<double>> hist_y_, hist_f_; // multistep history, newest last
