@@ -27,7 +27,7 @@ std::string ModelBuilder::generated_name() {
 }
 
 // ---- cards --------------------------------------------------------------------------
-void ModelBuilder::card(const ast::Card& c) {
+void ModelBuilder::card(ast::Card& c) {
     if (stopped_) {
         if (c.kind != CardKind::Endjob) {
             error(c, first_offset(c),
@@ -173,7 +173,7 @@ void ModelBuilder::finish_deck() {
 
 namespace csmp::sema {
 
-Model build_model(const cards::Deck& deck, const std::vector<ast::Card>& cards,
+Model build_model(const cards::Deck& deck, std::vector<ast::Card>& cards,
                   const diag::Limits& limits, const DeckSubprograms& subprograms,
                   diag::Sink& sink) {
     return detail::ModelBuilder(deck, subprograms, sink, limits).build(cards);

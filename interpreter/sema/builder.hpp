@@ -18,7 +18,9 @@ struct DeckSubprograms {
     std::map<std::string, std::vector<bool>> subroutines;
 };
 
-Model build_model(const cards::Deck& deck, const std::vector<ast::Card>& cards,
+// The cards' assignment expressions are moved into the model: `cards` keeps its cards, without
+// them.
+Model build_model(const cards::Deck& deck, std::vector<ast::Card>& cards,
                   const diag::Limits& limits, const DeckSubprograms& subprograms, diag::Sink& sink);
 
 } // namespace csmp::sema

@@ -146,7 +146,7 @@ void ModelBuilder::array_integrator(const ast::Card& c, const ast::Assignment& a
         }
         e.value.offset = call.offset;
         e.value.first = ast::x3::forward_ast<ast::Call>(one);
-        assignment(c, e);
+        assignment(c, std::move(e));
     }
 }
 

@@ -201,7 +201,7 @@ void ModelBuilder::expand_macro(const ast::Card& c, const ast::Assignment& a, co
         for (auto& t : copy.targets)
             if (auto r = sub.renames.find(t.id); r != sub.renames.end()) t.id = r->second;
         substitute(copy.value, sub);
-        assignment(*body, copy);
+        assignment(*body, std::move(copy));
     }
     if (def.procedural) expand_procedural(c, a, call, def, sub);
     active_macros_.pop_back();
@@ -231,8 +231,8 @@ void ModelBuilder::record_macro_origin(const ast::Card& c, const ast::Call& call
     }
 }
 
-void ModelBuilder::assignment(const ast::Card& c) {
-    assignment(c, std::get<ast::Assignment>(c.body));
+void ModelBuilder::assignment(ast::Card& c) {
+    assignment(c, std::move(std::get<ast::Assignment>(c.body)));
 }
 
 } // namespace csmp::sema::detail

@@ -5,7 +5,7 @@
 namespace csmp::sema::detail {
 
 // `c` gives positions: the card itself, or for an expanded macro statement its body card.
-void ModelBuilder::assignment(const ast::Card& c, const ast::Assignment& a) {
+void ModelBuilder::assignment(const ast::Card& c, ast::Assignment&& a) {
     if (after_first_end_) {
         error(c, first_offset(c), "the model structure cannot change after the first END card");
         return;
@@ -21,7 +21,7 @@ void ModelBuilder::assignment(const ast::Card& c, const ast::Assignment& a) {
             return; // else reported by declare_arrays
         }
     }
-    model_.owned_exprs.push_back(a.value);
+    model_.owned_exprs.push_back(std::move(a.value));
     ast::Expr& rhs = model_.owned_exprs.back();
     Section& sec = model_.section(current_);
 

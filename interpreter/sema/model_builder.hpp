@@ -39,10 +39,11 @@ class ModelBuilder {
         model_.runs.emplace_back();
     }
 
-    Model build(const std::vector<ast::Card>& cards) {
+    // The cards' expressions are moved into the model (no copy of each tree).
+    Model build(std::vector<ast::Card>& cards) {
         reserve_deck_names(cards);
         declare_arrays(cards);
-        for (const auto& c : cards)
+        for (auto& c : cards)
             card(c);
         finish_deck();
         return std::move(model_);
@@ -72,7 +73,7 @@ class ModelBuilder {
     RunBlock& run() { return model_.runs.back(); }
     void reserve_deck_names(const std::vector<ast::Card>& cards);
     std::string generated_name();
-    void card(const ast::Card& c);
+    void card(ast::Card& c);
     void declare_arrays(const std::vector<ast::Card>& cards);
     bool is_array(const std::string& n) const;
     void array_integrator(const ast::Card& c, const ast::Assignment& a, const ast::Call& call);
@@ -137,8 +138,8 @@ class ModelBuilder {
                       const MacroDef& def);
     void record_macro_origin(const ast::Card& c, const ast::Call& call, const MacroDef& def,
                              const Substitution& sub, std::size_t first_new);
-    void assignment(const ast::Card& c);
-    void assignment(const ast::Card& c, const ast::Assignment& a);
+    void assignment(ast::Card& c); // moves the card's expression into the model
+    void assignment(const ast::Card& c, ast::Assignment&& a);
     void open_implicit_loop(const ast::Card& c, const ast::Call& call, Statement& s, Section& sec);
     void close_implicit_loop_at_section_end();
     void hoist(const ast::Card& c, ast::Expr& e, Section& sec);
