@@ -79,12 +79,7 @@ TEST_P(CompiledDeck, GivesTheInterpretersOutputExactly) {
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-    fs::path p(info.param);
-    std::string name = p.parent_path().filename().string() + "_" + p.stem().string();
-    for (auto& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    return name;
+    return csmp::test::deck_test_name(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Decks, CompiledDeck, ::testing::ValuesIn(every_deck()), test_name);

@@ -5,6 +5,7 @@
 #include "run/simulation.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -133,6 +134,15 @@ CliResult run_shell(const std::string& script, const std::string& deck,
         r.files[f] = std::filesystem::exists(dir / f) ? read_file((dir / f).string()) : "";
     std::filesystem::remove_all(dir);
     return r;
+}
+
+std::string deck_test_name(const std::string& path) {
+    const std::filesystem::path p(path);
+    std::string name = p.parent_path().filename().string() + "_" + p.stem().string();
+    for (auto& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    return name;
 }
 
 std::string read_file(const std::string& path) {

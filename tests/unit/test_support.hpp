@@ -65,6 +65,10 @@ CliResult run_cli(const std::string& args, const std::string& deck,
 CliResult run_shell(const std::string& script, const std::string& deck,
                     const std::vector<std::string>& files = {});
 
+// A deck's path as a test name: "FOLDER_STEM" with every other character than a letter or digit
+// as '_' (decks/analytic/decay_rect.csmp: "analytic_decay_rect").
+std::string deck_test_name(const std::string& path);
+
 // Reads a whole file; throws std::runtime_error when it cannot.
 std::string read_file(const std::string& path);
 // CSV text as rows of cells (a trailing comma is an empty last cell; blank lines are skipped).
