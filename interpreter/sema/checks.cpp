@@ -60,7 +60,8 @@ class Checker {
             }
         }
         for (const auto& sec : m_.sections) {
-            std::map<std::string, const Statement*> here;
+            std::unordered_map<std::string, const Statement*> here; // looked up, never listed
+            here.reserve(sec.statements.size());
             for (const auto& st : sec.statements) {
                 for (const auto& out : st.outputs)
                     define_output(sec, st, out, here);
@@ -69,7 +70,7 @@ class Checker {
     }
 
     void define_output(const Section& sec, const Statement& st, const std::string& out,
-                       std::map<std::string, const Statement*>& here) {
+                       std::unordered_map<std::string, const Statement*>& here) {
         auto& s = sym_.table[out];
         if (s.system) {
             error(st.loc, st.card,
@@ -372,7 +373,7 @@ class Checker {
     Symbols& sym_;
     diag::Sink& sink_;
     std::unordered_set<std::string> used_;
-    std::map<std::string, SectionKind> first_def_section_;
+    std::unordered_map<std::string, SectionKind> first_def_section_;
     std::vector<AlgebraicLoop> loops_;
 };
 

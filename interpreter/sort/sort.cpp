@@ -10,20 +10,30 @@ namespace {
 
 class Sorter {
   public:
-    explicit Sorter(const std::vector<Node>& nodes) : nodes_(nodes), state_(nodes.size(), kNew) {
+    explicit Sorter(const std::vector<Node>& nodes)
+        : nodes_(nodes), state_(nodes.size(), kNew), deps_(nodes.size()) {
+        std::unordered_map<std::string, std::size_t> producer; // first producer of each name
+        producer.reserve(nodes.size());
         for (std::size_t i = 0; i < nodes.size(); ++i) {
             if (nodes[i].outputs_are_states) continue;
             for (const auto& o : nodes[i].outputs)
-                producer_.emplace(o, i);
+                producer.emplace(o, i);
+        }
+        // Each input's producer, looked up once: the walk below only follows indices.
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            deps_[i].reserve(nodes[i].inputs.size());
+            for (const auto& in : nodes[i].inputs) {
+                auto p = producer.find(in);
+                if (p != producer.end()) deps_[i].push_back(p->second);
+            }
         }
     }
 
     Result run() {
         std::vector<bool> read(nodes_.size(), false);
         for (std::size_t i = 0; i < nodes_.size(); ++i) {
-            for (const auto& in : nodes_[i].inputs) {
-                auto p = producer_.find(in);
-                if (p != producer_.end() && p->second != i) read[p->second] = true;
+            for (const std::size_t p : deps_[i]) {
+                if (p != i) read[p] = true;
             }
         }
         for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -46,11 +56,9 @@ class Sorter {
         stack_.push_back(root);
         while (!frames.empty()) {
             auto& [s, next] = frames.back();
-            const auto& inputs = nodes_[s].inputs;
-            if (next < inputs.size()) {
-                auto p = producer_.find(inputs[next++]);
-                if (p == producer_.end()) continue;
-                const std::size_t dep = p->second;
+            const auto& deps = deps_[s];
+            if (next < deps.size()) {
+                const std::size_t dep = deps[next++];
                 if (dep == s && nodes_[s].reads_own_outputs) continue; // memory, not a loop (D6)
                 if (state_[dep] == kOnStack) {
                     record_loop(dep);
@@ -80,8 +88,8 @@ class Sorter {
     }
 
     const std::vector<Node>& nodes_;
-    std::unordered_map<std::string, std::size_t> producer_; // first producer of each name
     std::vector<Mark> state_;
+    std::vector<std::vector<std::size_t>> deps_; // per node: the producers of its inputs, in order
     std::vector<std::size_t> stack_;
     std::set<std::set<std::size_t>> seen_loops_;
     Result result_;
