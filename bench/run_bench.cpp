@@ -60,7 +60,6 @@ class StraightLine {
             print_.push_back(m_.slot(name));
         const std::size_t n = m_.states.size();
         y0_.resize(n);
-        y_.resize(n);
         k_.assign(tab_.c.size(), std::vector<double>(n));
     }
 
@@ -71,10 +70,9 @@ class StraightLine {
         rows.clear();
         record(v, rows);
         const auto& t = rc_.timing;
-        const long steps = std::lround(t.fintim / t.delt);
-        const long stride = std::max(1L, std::lround(clock_.interval() / t.delt));
+        const csmp::run::Simulator::FixedGrid grid(t, clock_); // the simulator's own times
         const std::size_t n = y0_.size();
-        for (long step = 1; step <= steps; ++step) {
+        for (long step = 1; step <= grid.steps; ++step) {
             const double t0 = v[csmp::lower::kTimeSlot], h = t.delt;
             for (std::size_t i = 0; i < n; ++i) {
                 y0_[i] = v[m_.states[i].state];
@@ -97,12 +95,8 @@ class StraightLine {
                     acc += tab_.b[s] * k_[s][i];
                 v[m_.states[i].state] = y0_[i] + h * acc;
             }
-            const bool tick = step % stride == 0 || step == steps;
-            const double time = step == steps        ? t.fintim
-                                : step % stride == 0 ? clock_.time(step / stride)
-                                                     : static_cast<double>(step) * t.delt;
-            pass(v, machine, time, true);
-            if (tick) record(v, rows);
+            pass(v, machine, grid.time(step), true);
+            if (const auto row = grid.row(step); row.printed || row.output) record(v, rows);
         }
     }
 
@@ -123,7 +117,7 @@ class StraightLine {
     const csmp::run::RunConfig& rc_;
     const csmp::run::Tableau& tab_;
     csmp::run::OutputClock clock_;
-    std::vector<double> start_, y0_, y_;
+    std::vector<double> start_, y0_;
     std::vector<std::vector<double>> k_;
     std::vector<csmp::lower::Slot> print_;
 };

@@ -95,6 +95,19 @@ using PassObserver = std::function<bool(const PassInfo&, const double* slots)>;
 
 class Simulator {
   public:
+    // A fixed-step run (public for bench/run_bench.cpp, which drives the same grid): `steps` steps
+    // of DELT, an output tick every `stride` of them.
+    struct FixedGrid {
+        const Timing& t;
+        const OutputClock& clock;
+        long steps, stride;
+        FixedGrid(const Timing& timing, const OutputClock& output_clock);
+        // TIME after step n (D3): n*DELT, the output time at a tick, FINTIM last.
+        [[nodiscard]] double time(long n) const;
+        // The row kind of the point after step n.
+        [[nodiscard]] output::RowKind row(long n) const;
+    };
+
     explicit Simulator(const lower::LoweredModel& model);
 
     // Runs one run of the deck, sending its output rows to every writer.
@@ -199,17 +212,6 @@ class Simulator {
     [[nodiscard]] double limit_time(double t) const {
         return t >= left_limit_ ? left_limit_ - left_probe_ : t;
     }
-    // A fixed-step run: `steps` steps of DELT, an output tick every `stride` of them.
-    struct FixedGrid {
-        const Timing& t;
-        const OutputClock& clock;
-        long steps, stride;
-        FixedGrid(const Timing& timing, const OutputClock& output_clock);
-        // TIME after step n (D3): n*DELT, the output time at a tick, FINTIM last.
-        [[nodiscard]] double time(long n) const;
-        // The row kind of the point after step n.
-        [[nodiscard]] output::RowKind row(long n) const;
-    };
 
     // Ends the run when a variable step falls below DELMIN, naming the integrator.
 
