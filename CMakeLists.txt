@@ -8,6 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/) too: position-independent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -120,7 +122,7 @@ add_subdirectory(models/fa18/schedules)
 
 # The library API (interpreter/api/csmp.hpp): what the CLI, the browser build and the Python
 # module call. It adds the bundled native modules and the writers a host asks for.
-file(GLOB CSMP_API_SOURCES CONFIGURE_DEPENDS interpreter/api/*.cpp)
+file(GLOB CSMP_API_SOURCES CONFIGURE_DEPENDS interpreter/api/*.cpp interpreter/sweep/*.cpp)
 add_library(csmp_api STATIC ${CSMP_API_SOURCES})
 target_link_libraries(csmp_api PUBLIC csmp_core fa18_schedules)
 
@@ -136,13 +138,34 @@ if(EMSCRIPTEN)
     -sINITIAL_MEMORY=32MB --pre-js ${CMAKE_SOURCE_DIR}/cmake/csmp_web_pre.js)
   set_property(TARGET csmp_web APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/csmp_web_pre.js)
 else()
-add_executable(csmp interpreter/cli/main.cpp)
+file(GLOB CSMP_CLI_SOURCES CONFIGURE_DEPENDS interpreter/cli/*.cpp)
+add_executable(csmp ${CSMP_CLI_SOURCES})
 target_link_libraries(csmp PRIVATE csmp_api CLI11::CLI11)
 if(CSMP_FMT STREQUAL "fmt::fmt-header-only")
   target_link_options(csmp PRIVATE -static-libstdc++ -static-libgcc)
 endif()
+
+# `mpirun -n P csmp sweep`: csmp loads libcsmp_mpi.so (beside it) only under an MPI launcher,
+# so csmp itself never links MPI (interpreter/sweep/mpi.hpp). Built when an MPI is installed
+# (tools/setup installs Debian's OpenMPI).
+enable_language(C)
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  add_library(csmp_mpi MODULE interpreter/sweep/mpi_module.c)
+  target_link_libraries(csmp_mpi PRIVATE MPI::MPI_C)
+  set_target_properties(csmp_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_dependencies(csmp csmp_mpi)
+else()
+  message(STATUS "No MPI found: csmp sweep runs in one process (tools/setup installs OpenMPI)")
+endif()
 endif()
 
+# The Python module (python/): when pybind11 is installed; not in the sanitizer builds (the
+# interpreter would have to preload ASan) nor the wasm build.
+option(CSMP_BUILD_PYTHON "Build the Python module in python/" ON)
+if(CSMP_BUILD_PYTHON AND NOT EMSCRIPTEN AND NOT CSMP_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(CSMP_BUILD_TESTS)
   enable_testing()

@@ -87,6 +87,12 @@ struct DataValue {
     int line = 0, column = 0;
 };
 
+// RANGE: a variable's extremes over every accepted step of a run, and when they occurred.
+struct RangeValue {
+    std::string name;
+    double min = 0, min_time = 0, max = 0, max_time = 0;
+};
+
 // One run's recorded values: a column per variable, a value per output row.
 struct RunData {
     int number = 1;
@@ -100,6 +106,8 @@ struct RunData {
     std::vector<bool> output_row;             // the row is an output time (OUTDEL)
     std::string finish_variable;              // "TIME" when FINTIM ended the run
     double finish_value = 0;
+    double end_time = 0;            // TIME when the run ended (FINTIM, FINISH, a failure)
+    std::vector<RangeValue> ranges; // the RANGE card's variables, in its order
     long steps = 0, rejected = 0, passes = 0;
     double milliseconds = 0;
     // METHOD STIFF / CVADAMS: CVODE's own counts.
@@ -189,6 +197,14 @@ class Model {
     [[nodiscard]] std::size_t run_count() const;
     [[nodiscard]] std::vector<DataValue> parameters() const;
     [[nodiscard]] std::string sort_listing() const; // OUTPUT VARIABLE SEQUENCE (`csmp sort`)
+    // The PRINT variables of every run, each once in order of first use (the CSV's columns),
+    // and the RANGE card's likewise.
+    [[nodiscard]] std::vector<std::string> print_variables() const;
+    [[nodiscard]] std::vector<std::string> range_variables() const;
+    // The errors overrides would give (a name the deck does not have, a bad TIMER value), as
+    // run() would report them; empty when they are good. Nothing runs.
+    [[nodiscard]] std::vector<Message>
+    check_overrides(const std::map<std::string, double>& set) const;
     // Compile mode's result (TranslateOptions::compile); compiled is false when interpreted.
     [[nodiscard]] CompileReport compiled() const;
 

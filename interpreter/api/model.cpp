@@ -3,6 +3,7 @@
 #include "api/csmp.hpp"
 #include "api/messages.hpp"
 #include "io/files.hpp"
+#include "output/csv_writer.hpp"
 #include "output/number_format.hpp"
 #include "pipeline/pipeline.hpp"
 #include "run/vm.hpp"
@@ -131,6 +132,34 @@ std::vector<DataValue> Model::parameters() const {
         }
         index.emplace(d.name, out.size());
         out.push_back(std::move(v));
+    }
+    return out;
+}
+
+std::vector<std::string> Model::print_variables() const {
+    std::vector<std::vector<std::string>> lists;
+    for (const auto& rc : t_->runs)
+        lists.push_back(rc.print);
+    return output::CsvWriter::union_of(lists);
+}
+
+std::vector<std::string> Model::range_variables() const {
+    std::vector<std::vector<std::string>> lists;
+    for (const auto& rc : t_->runs)
+        lists.push_back(rc.range);
+    return output::CsvWriter::union_of(lists);
+}
+
+std::vector<Message> Model::check_overrides(const std::map<std::string, double>& set_in) const {
+    std::vector<Message> out;
+    if (!t_->ok) return out;
+    diag::Sink sink(t_->model.file, t_->limits.diagnostics);
+    std::map<std::string, double> set = t_->set;
+    for (const auto& [name, value] : set_in)
+        set[upper(name)] = value;
+    (void)run::plan_runs(t_->model, sink, set, t_->limits);
+    for (const auto& d : sink.all()) {
+        if (d.severity == diag::Severity::Error) out.push_back(api::to_message(d, t_->sink));
     }
     return out;
 }

@@ -32,6 +32,9 @@ void Recorder::end_run(const output::RunEnd& e) {
     auto& r = runs_.back();
     r.finish_variable = e.finish_variable;
     r.finish_value = e.finish_value;
+    r.end_time = e.end_time;
+    for (const auto& x : e.ranges)
+        r.ranges.push_back({x.name, x.min, x.min_time, x.max, x.max_time});
 }
 
 void ProgressCallback::begin_run(const output::RunHeader& h) {

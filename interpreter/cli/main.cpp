@@ -3,6 +3,8 @@
 //   74 I/O error.
 #include "api/csmp.hpp"
 #include "api/explain.hpp"
+#include "cli/common.hpp"
+#include "cli/sweep_command.hpp"
 #include "io/files.hpp"
 #include "output/number_format.hpp"
 
@@ -26,77 +28,7 @@
 
 namespace {
 
-enum Exit {
-    kOk = 0,
-    kUsage = 64,
-    kModelError = 65,
-    kRuntimeFailure = 70,
-    kIoError = 74,
-    kInterrupted = 128 // + the signal: 130 for SIGINT, 143 for SIGTERM
-};
-
-// How decks are translated, from the command line.
-struct Loading {
-    bool fortran = false;              // --fortran: the deck's own FUNCTIONs under *CSMP NATIVE
-    bool show_notes = false;           // `csmp check` prints notes too
-    std::map<std::string, double> set; // --set NAME=VALUE
-    csmp::diag::Limits limits;         // --max-steps, --loop-budget
-    bool compile = false;              // --compile: run as native code
-};
-
-// SIGINT and SIGTERM stop a run at the end of its current step; its output is then finished
-// and renamed as after any run. A second signal ends csmp at once (SA_RESETHAND).
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_stop_signal(int sig) {
-    g_signal = sig;
-    g_stop.store(true, std::memory_order_relaxed);
-}
-void install_signal_handlers() {
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    // A closed pipe is an error to report (EPIPE, exit 74), not a silent death.
-    std::signal(SIGPIPE, SIG_IGN);
-}
-
-// Reads and translates a deck (INCLUDEs from the disk); nothing (exit 74 in `code`) when the
-// deck cannot be read.
-std::optional<csmp::Model> translate(const std::string& path, const Loading& how, int& code) {
-    std::string why;
-    const auto text = csmp::io::read_text_file(path, why);
-    if (!text) {
-        std::fprintf(stderr, "csmp: error: cannot read deck '%s': %s\n", path.c_str(), why.c_str());
-        code = kIoError;
-        return std::nullopt;
-    }
-    csmp::TranslateOptions options;
-    options.read_disk = true;
-    options.fortran = how.fortran;
-    options.set = how.set;
-    options.limits = how.limits;
-    options.compile = how.compile;
-    return csmp::Model::translate(*text, path, options);
-}
-
-// Translates a deck, printing every diagnostic; nothing (with `code` set) unless it can run.
-std::optional<csmp::Model> load(const std::string& path, const Loading& how, int& code) {
-    auto model = translate(path, how, code);
-    if (!model) return std::nullopt;
-    // Notes (which FUNCTION is used, ...) are for `csmp check`; runs show warnings and errors.
-    std::fputs(model->messages_text(how.show_notes || !model->ok()).c_str(), stderr);
-    if (!model->ok()) {
-        std::fprintf(stderr,
-                     "csmp: %zu error%s; the deck was not run (PROBLEM CANNOT BE EXECUTED)\n",
-                     model->error_count(), model->error_count() == 1 ? "" : "s");
-        code = kModelError;
-        return std::nullopt;
-    }
-    return model;
-}
+using namespace csmp::cli;
 
 // What `csmp run` writes besides the listing.
 struct RunFiles {
@@ -314,15 +246,80 @@ int main(int argc, char** argv) {
         ->type_name("A,B,...")
         ->delimiter(',');
 
+    csmp::cli::SweepArgs sweep_args;
+    auto* sweep = app.add_subcommand(
+        "sweep", "run a deck over a grid or a Monte Carlo sample of its values, on threads, "
+                 "MPI ranks (mpirun -n P csmp sweep ...) or batch shards");
+    sweep->add_option("DECK", sweep_args.deck, "the CSMP deck")->required();
+    sweep
+        ->add_option("--set", sweep_args.axes,
+                     "a swept name: NAME=FIRST:LAST:COUNT, NAME=V1,V2,..., NAME=V, or a "
+                     "distribution NAME~U(low,high) / NAME~N(mean,sd) with --sample; "
+                     "repeatable: the grid is every combination")
+        ->type_name("NAME=VALUES")
+        ->required()
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    sweep
+        ->add_option("--sample", sweep_args.samples,
+                     "draws of the distributions (per grid point when there is a grid)")
+        ->type_name("N")
+        ->check(CLI::PositiveNumber);
+    sweep
+        ->add_option("--seed", sweep_args.seed,
+                     "the draws' seed (default 1): the same seed gives the same cases")
+        ->type_name("S");
+    sweep
+        ->add_option("--jobs,-j", sweep_args.jobs,
+                     "threads running cases (default: one per core; under MPI one per rank)")
+        ->type_name("J")
+        ->each([&](const std::string&) { sweep_args.jobs_given = true; });
+    sweep->add_option("--csv", sweep_args.csv,
+                      "write CASE,<swept names>,RUN,TIME,<PRINT variables> rows to FILE");
+    sweep->add_option("--summary", sweep_args.summary,
+                      "write a row per case and run to FILE: status, FINISH, end TIME, final "
+                      "values, RANGE extremes, the failure");
+    sweep->add_option("--mat", sweep_args.mat,
+                      "write the table and the summary to a MAT v5 FILE (structs sweep, "
+                      "summary)");
+    sweep
+        ->add_option("--shard", sweep_args.shard,
+                     "run only the K-th of N slices of the cases (a batch job array's task); "
+                     "join the files with csmp merge")
+        ->type_name("K/N");
+    sweep
+        ->add_option("--show", sweep_args.show,
+                     "the variables whose final values the table prints (default: the first "
+                     "three PRINT variables)")
+        ->type_name("A,B,...")
+        ->delimiter(',');
+    sweep->add_flag("--quiet,-q", sweep_args.quiet, "print no table (failures still are)");
+    sweep->add_flag("--locate-finish", sweep_args.locate_finish,
+                    "end each run at its FINISH crossing, located within DELMIN");
+    sweep
+        ->add_option("--max-cases", sweep_args.max_cases,
+                     "refuse a sweep of more cases (default 1000000)")
+        ->type_name("N")
+        ->check(CLI::PositiveNumber);
+    sweep->add_flag("--compile", how.compile,
+                    "run the deck as native code (as csmp run --compile): compiled once, "
+                    "shared by every case");
+    std::string merge_output;
+    std::vector<std::string> merge_inputs;
+    auto* merge = app.add_subcommand(
+        "merge", "join the files of a sharded sweep (csmp sweep --shard K/N) in case order");
+    merge->add_option("--output,-o", merge_output, "the merged file")->required();
+    merge->add_option("FILES", merge_inputs, "the shards' --csv (or --summary) files")->required();
+
     std::vector<std::string> modules;
-    for (auto* sub : {run, fn, trace}) {
+    for (auto* sub : {run, fn, trace, sweep}) {
         sub->add_option("--loop-budget", how.limits.loop_instructions,
                         "instructions one pass may spend in procedural and FORTRAN loops before "
                         "it is stopped as an endless loop")
             ->type_name("N")
             ->check(CLI::PositiveNumber);
     }
-    for (auto* sub : {run, check, sort, fn, explain, trace}) {
+    for (auto* sub : {run, check, sort, fn, explain, trace, sweep}) {
         sub->add_option("--max-steps", how.limits.steps,
                         "steps (and output rows) a run may take; a deck asking for more is "
                         "refused")
@@ -371,6 +368,8 @@ int main(int argc, char** argv) {
     }
     install_signal_handlers();
     if (*run) return run_command(deck, how, files);
+    if (*sweep) return csmp::cli::sweep_command(sweep_args, how);
+    if (*merge) return csmp::cli::merge_command(merge_output, merge_inputs);
 
     how.show_notes = static_cast<bool>(*check);
     trace_options.variables = trace_vars;

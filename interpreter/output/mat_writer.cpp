@@ -188,7 +188,8 @@ void MatWriter::write_run() {
     const std::uint32_t name_len =
         static_cast<std::uint32_t>(std::max<std::size_t>(32, padded(longest + 1)));
 
-    const std::string name = "run" + std::to_string(run_);
+    const std::string name = struct_name_.empty() ? "run" + std::to_string(run_) : struct_name_;
+    struct_name_.clear();
     const std::uint64_t column_bytes = element(matrix_head_size("") + element(rows * 8));
     const std::uint64_t title_bytes = element(matrix_head_size("") + element(title_.size()));
     const std::uint64_t body = matrix_head_size(name) + 8 /* field name length */ +

@@ -37,6 +37,9 @@ class MatWriter final : public Writer {
     // Renames the finished file onto its path.
     bool close() override;
 
+    // The struct the next run is written as, instead of `runN` (a sweep's `sweep`, `summary`).
+    void name_next_struct(std::string name) { struct_name_ = std::move(name); }
+
     // A MATLAB identifier for a CSMP name (at most 63 characters).
     static std::string field_name(const std::string& csmp_name);
 
@@ -51,6 +54,7 @@ class MatWriter final : public Writer {
     std::vector<std::string> names_; // TIME first
     long long count_ = 0;            // rows of the current run
     std::string error_;
+    std::string struct_name_;
 };
 
 } // namespace csmp::output

@@ -1,0 +1,115 @@
+#include "sweep/files.hpp"
+
+namespace csmp::sweep {
+
+namespace {
+
+// The MAT structs' names after TIME (which MatWriter puts first).
+std::vector<std::string> long_fields(const Layout& l) {
+    std::vector<std::string> f{"CASE"};
+    f.insert(f.end(), l.swept.begin(), l.swept.end());
+    f.emplace_back("RUN");
+    f.insert(f.end(), l.variables.begin(), l.variables.end());
+    return f;
+}
+
+std::vector<std::string> summary_fields(const Layout& l) {
+    std::vector<std::string> f{"CASE"};
+    f.insert(f.end(), l.swept.begin(), l.swept.end());
+    f.emplace_back("RUN");
+    f.emplace_back("STATUS");
+    f.insert(f.end(), l.variables.begin(), l.variables.end());
+    for (const auto& r : l.ranges) {
+        f.push_back(r + "_MIN");
+        f.push_back(r + "_MAX");
+    }
+    return f;
+}
+
+} // namespace
+
+bool Files::open(std::string& why) {
+    auto make = [&](const std::string& path, const std::vector<std::string>& header,
+                    std::unique_ptr<io::AtomicFile>& f) {
+        if (path.empty()) return true;
+        f = std::make_unique<io::AtomicFile>(path);
+        if (!f->open()) {
+            why = f->error();
+            return false;
+        }
+        f->write(csv_line(header));
+        return true;
+    };
+    if (!make(names_.csv, layout_.long_columns(), csv_) ||
+        !make(names_.summary, layout_.summary_columns(), summary_))
+        return false;
+    if (!names_.mat.empty()) {
+        mat_ = std::make_unique<output::MatWriter>(names_.mat);
+        if (!mat_->open()) {
+            why = mat_->error();
+            return false;
+        }
+        output::RunHeader h;
+        h.run = 1;
+        h.title = "csmp sweep: the long table";
+        h.names = long_fields(layout_);
+        mat_->name_next_struct("sweep");
+        mat_->begin_run(h);
+    }
+    return true;
+}
+
+void Files::take(const CaseOutcome& c, const std::vector<SummaryRow>& rows) {
+    if (csv_) csv_->write(long_csv(layout_, c));
+    if (summary_) {
+        for (const auto& r : rows)
+            summary_->write(summary_csv(layout_, r));
+    }
+    if (!mat_) return;
+    scratch_.clear();
+    const std::size_t n = long_rows(layout_, c, scratch_);
+    const std::size_t width = layout_.long_columns().size();
+    const std::size_t time_at = 1 + layout_.swept.size() + 1; // CASE, swept, RUN, TIME
+    std::vector<double> row;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double* r = scratch_.data() + k * width;
+        row.assign(r, r + time_at);
+        row.insert(row.end(), r + time_at + 1, r + width);
+        mat_->row(r[time_at], row, {});
+    }
+    for (const auto& s : rows) {
+        std::vector<double> v = s.numeric(); // CASE, swept, RUN, END_TIME, finals, ranges
+        const std::size_t end_at = 1 + layout_.swept.size() + 1;
+        const double end_time = v[end_at];
+        v[end_at] = s.status == CaseStatus::Ok ? 0 : s.status == CaseStatus::Failed ? 1 : 2;
+        v.insert(v.begin(), end_time); // TIME first, as MatWriter's rows have it
+        mat_summary_.push_back(std::move(v));
+    }
+}
+
+bool Files::close(std::string& why) {
+    bool ok = true;
+    auto first = [&](const std::string& e) {
+        if (ok) why = e;
+        ok = false;
+    };
+    for (auto* f : {csv_.get(), summary_.get()}) {
+        if (f && !f->commit()) first(f->error());
+    }
+    if (mat_) {
+        mat_->end_run({});
+        output::RunHeader h;
+        h.run = 2;
+        h.title = "csmp sweep: the summary";
+        h.names = summary_fields(layout_);
+        mat_->name_next_struct("summary");
+        mat_->begin_run(h);
+        for (const auto& v : mat_summary_)
+            mat_->row(v[0], std::vector<double>(v.begin() + 1, v.end()), {});
+        mat_->end_run({});
+        if (!mat_->close()) first(mat_->error());
+    }
+    return ok;
+}
+
+} // namespace csmp::sweep

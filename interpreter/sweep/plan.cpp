@@ -1,0 +1,188 @@
+#include "sweep/plan.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace csmp::sweep {
+
+namespace {
+
+std::string trim(const std::string& s) {
+    std::size_t a = 0, b = s.size();
+    while (a < b && std::isspace(static_cast<unsigned char>(s[a])))
+        ++a;
+    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1])))
+        --b;
+    return s.substr(a, b - a);
+}
+
+bool number(const std::string& text, double& v) {
+    const std::string t = trim(text);
+    if (t.empty()) return false;
+    const char* first = t.data();
+    if (*first == '+') ++first; // from_chars takes no '+'
+    const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
+    return ec == std::errc() && end == t.data() + t.size() && std::isfinite(v);
+}
+
+bool whole(const std::string& text, std::size_t& v) {
+    const std::string t = trim(text);
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> out(1);
+    for (char c : s) {
+        if (c == sep)
+            out.emplace_back();
+        else
+            out.back() += c;
+    }
+    return out;
+}
+
+bool valid_name(const std::string& n) {
+    if (n.empty() || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+    for (char c : n) { // a name, or an element as --set takes it: A(3), T(1,2)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '(' && c != ')' && c != ',')
+            return false;
+    }
+    return true;
+}
+
+// SplitMix64 (Steele, Lea, Flood 2014): a 64-bit state stepped by the golden gamma and
+// mixed; case i starts from mix(seed) ^ mix(i) so every case has a stream of its own.
+struct SplitMix {
+    std::uint64_t state;
+    static std::uint64_t mix(std::uint64_t z) {
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    std::uint64_t next() { return mix(state += 0x9e3779b97f4a7c15ULL); }
+    // Uniform on [0, 1) with 53 random bits.
+    double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+// One draw. Normal: Box-Muller, u1 in (0, 1] so the logarithm is finite.
+double draw(const Axis& a, SplitMix& g) {
+    if (a.kind == Axis::Kind::Uniform) return a.a + (a.b - a.a) * g.unit();
+    const double u1 = 1.0 - g.unit(), u2 = g.unit();
+    return a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+} // namespace
+
+std::string parse_axis(const std::string& text_in, Axis& out) {
+    const std::string text = trim(text_in);
+    out = Axis{};
+    const auto eq = text.find('='), tilde = text.find('~');
+    const auto at = std::min(eq, tilde);
+    if (at == std::string::npos)
+        return "'" + text + "': want NAME=VALUES (K=0.1:1:10, K=1,2,5) or NAME~U(a,b) / N(m,s)";
+    for (char c : trim(text.substr(0, at)))
+        out.name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (!valid_name(out.name)) return "'" + text + "': '" + out.name + "' is not a name";
+    const std::string rest = trim(text.substr(at + 1));
+    if (at == tilde) {
+        // NAME~U(a,b) or NAME~N(m,s)
+        const char kind =
+            rest.empty() ? '\0'
+                         : static_cast<char>(std::toupper(static_cast<unsigned char>(rest[0])));
+        const auto open = rest.find('(');
+        if ((kind != 'U' && kind != 'N') || open != 1 || rest.back() != ')')
+            return "'" + text + "': a distribution is U(low,high) or N(mean,sd)";
+        const auto args = split(rest.substr(2, rest.size() - 3), ',');
+        if (args.size() != 2 || !number(args[0], out.a) || !number(args[1], out.b))
+            return "'" + text + "': " + (kind == 'U' ? "U(low,high)" : "N(mean,sd)") +
+                   " wants two finite numbers";
+        out.kind = kind == 'U' ? Axis::Kind::Uniform : Axis::Kind::Normal;
+        if (out.kind == Axis::Kind::Uniform && !(out.a < out.b))
+            return "'" + text + "': U(low,high) wants low < high";
+        if (out.kind == Axis::Kind::Normal && !(out.b > 0))
+            return "'" + text + "': N(mean,sd) wants sd > 0";
+        return "";
+    }
+    if (const auto parts = split(rest, ':'); parts.size() == 3) {
+        // FIRST:LAST:COUNT, evenly spaced, both ends included exactly.
+        double first = 0, last = 0;
+        std::size_t n = 0;
+        if (!number(parts[0], first) || !number(parts[1], last) || !whole(parts[2], n) || n < 1)
+            return "'" + text + "': FIRST:LAST:COUNT wants two numbers and a count >= 1";
+        if (n == 1 && first != last)
+            return "'" + text + "': one value between two different ends; give COUNT >= 2";
+        for (std::size_t i = 0; i < n; ++i)
+            out.values.push_back(i + 1 == n ? last
+                                            : first + (last - first) * static_cast<double>(i) /
+                                                          static_cast<double>(n - 1));
+        return "";
+    } else if (parts.size() != 1) {
+        return "'" + text + "': a range is FIRST:LAST:COUNT";
+    }
+    for (const auto& v : split(rest, ',')) {
+        double x = 0;
+        if (!number(v, x)) return "'" + text + "': '" + trim(v) + "' is not a finite number";
+        out.values.push_back(x);
+    }
+    return "";
+}
+
+std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases) {
+    plan = Plan{};
+    if (spec.axes.empty()) return "nothing to sweep: give --set NAME=VALUES or NAME~DIST";
+    std::set<std::string> seen;
+    std::vector<const Axis*> grid, random;
+    for (const auto& a : spec.axes) {
+        if (!seen.insert(a.name).second) return a.name + " is swept twice";
+        (a.kind == Axis::Kind::Grid ? grid : random).push_back(&a);
+        plan.names.push_back(a.name);
+    }
+    if (!random.empty() && spec.samples == 0)
+        return random.front()->name + " has a distribution: say how many draws with --sample N";
+    if (random.empty() && spec.samples > 0)
+        return "--sample " + std::to_string(spec.samples) +
+               " without a distribution (NAME~U(a,b) or NAME~N(m,s))";
+    double count = random.empty() ? 1.0 : static_cast<double>(spec.samples);
+    for (const auto* a : grid)
+        count *= static_cast<double>(a->values.size());
+    if (count > static_cast<double>(max_cases))
+        return "the sweep has " + std::to_string(static_cast<unsigned long long>(count)) +
+               " cases, more than the limit of " + std::to_string(max_cases);
+    const auto n = static_cast<std::size_t>(count);
+    const std::size_t per_point = random.empty() ? 1 : spec.samples;
+    plan.cases.assign(n, std::vector<double>(spec.axes.size()));
+    for (std::size_t i = 0; i < n; ++i) {
+        // The grid point (first axis slowest), then the draws of case i.
+        std::size_t point = i / per_point;
+        for (std::size_t j = spec.axes.size(); j-- > 0;) {
+            const Axis& a = spec.axes[j];
+            if (a.kind != Axis::Kind::Grid) continue;
+            plan.cases[i][j] = a.values[point % a.values.size()];
+            point /= a.values.size();
+        }
+        SplitMix g{SplitMix::mix(spec.seed) ^ SplitMix::mix(i + 1)};
+        for (std::size_t j = 0; j < spec.axes.size(); ++j) {
+            if (spec.axes[j].kind != Axis::Kind::Grid) plan.cases[i][j] = draw(spec.axes[j], g);
+        }
+    }
+    return "";
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t cases, std::size_t k, std::size_t n) {
+    const std::size_t base = cases / n, extra = cases % n, i = k - 1;
+    const std::size_t first = i * base + std::min(i, extra);
+    return {first, first + base + (i < extra ? 1 : 0)};
+}
+
+std::string parse_shard(const std::string& text, std::size_t& k, std::size_t& n) {
+    const auto slash = text.find('/');
+    if (slash == std::string::npos || !whole(text.substr(0, slash), k) ||
+        !whole(text.substr(slash + 1), n) || k < 1 || n < 1 || k > n)
+        return "--shard wants K/N with 1 <= K <= N, not '" + text + "'";
+    return "";
+}
+
+} // namespace csmp::sweep

@@ -1,0 +1,385 @@
+"""csmp: IBM CSMP simulation decks, run from Python.
+
+    import csmp
+    m = csmp.load("examples/fa18/fig4_01.csmp")          # csmp.DeckError if it has errors
+    r = m.run(set={"QC": 300.0})                          # csmp.RunError if a run fails
+    r.runs[0].column("RSTDEF")                            # a NumPy array
+    r.to_dataframe()                                      # RUN, TIME, PRINT variables
+    df = csmp.sweep(m, grid={"QC": "200:400:5"}, jobs=2)  # one row per case and print time
+
+Models are immutable and thread-safe; every translation and run releases the GIL. A sweep
+runs on threads of this process, or on a Dask cluster (client=...). The CLI's
+`csmp sweep` runs the same cases with the same numbers (and under MPI).
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import threading
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _csmp
+from ._csmp import DataValue, Message, RangeValue, Run  # noqa: F401  (re-exported)
+
+__version__ = _csmp.__version__
+
+__all__ = [
+    "DeckError", "RunError", "Model", "Result", "load", "translate", "sweep", "plan",
+    "Message", "DataValue", "RangeValue", "Run", "load_native_module",
+]
+
+try:  # pandas is optional: DataFrames when it is there
+    import pandas as _pd
+except ImportError:  # pragma: no cover - Debian's python3-pandas is installed by tools/setup
+    _pd = None
+
+
+class DeckError(Exception):
+    """A deck that does not translate. `messages`: every diagnostic (csmp.Message: file,
+    line, column, card, message); str(): them all as the CLI prints them."""
+
+    def __init__(self, messages: List[Message], text: str):
+        super().__init__(text)
+        self.messages = messages
+        errors = [m for m in messages if m.severity == "error"]
+        first = errors[0] if errors else None
+        self.file = first.file if first else ""
+        self.line = first.line if first else 0
+        self.column = first.column if first else 0
+        self.card = first.card if first else ""
+
+
+class RunError(Exception):
+    """A run that failed at run time (a runaway loop, a bad subscript, a bad override).
+    `result` holds the output so far; `message` the failure (csmp.Message)."""
+
+    def __init__(self, result: "Result"):
+        failure = result.failure or next(
+            (m for m in result.messages if m.severity == "error"), None)
+        super().__init__(failure.formatted if failure else f"the run failed ({result.status})")
+        self.result = result
+        self.message = failure
+
+
+class Result:
+    """What Model.run gives: `runs` (csmp.Run, with NumPy arrays), `listing` (the print
+    tables and printer plots as the CLI prints them), `csv` (the bytes of `csmp run --csv`),
+    `status`, `exit_code`, `messages`, `failure`."""
+
+    def __init__(self, raw: "_csmp.Result"):
+        self._raw = raw
+        self.status: str = raw.status
+        self.exit_code: int = raw.exit_code
+        self.runs: List[Run] = raw.runs
+        self.messages: List[Message] = raw.messages
+        self.failure: Optional[Message] = raw.failure
+        self.listing: str = raw.listing
+        self.csv: str = raw.csv
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    def table(self) -> Tuple[List[str], np.ndarray]:
+        """The rows `csmp run --csv` writes: columns RUN, TIME, the PRINT variables of every
+        run (NaN where a run does not print one), one row per print time of every run."""
+        names: List[str] = []
+        for r in self.runs:
+            for n in r.names[: r.printed]:
+                if n not in names:
+                    names.append(n)
+        blocks = []
+        for r in self.runs:
+            rows = r.print_row
+            block = np.full((int(rows.sum()), 2 + len(names)), np.nan)
+            block[:, 0] = r.number
+            block[:, 1] = r.time[rows]
+            values = r.values
+            for i, n in enumerate(r.names[: r.printed]):
+                block[:, 2 + names.index(n)] = values[rows, i]
+            blocks.append(block)
+        data = np.vstack(blocks) if blocks else np.empty((0, 2 + len(names)))
+        return ["RUN", "TIME"] + names, data
+
+    def to_dataframe(self):
+        """The CSV's table as a pandas DataFrame (RUN an integer column)."""
+        columns, data = self.table()
+        df = _frame(data, columns)
+        if len(df):
+            df["RUN"] = df["RUN"].astype("int64")
+        return df
+
+    def __repr__(self) -> str:
+        return f"<csmp.Result {self.status}: {len(self.runs)} run(s)>"
+
+
+def _frame(data: np.ndarray, columns: List[str]):
+    if _pd is None:
+        raise ImportError("pandas is not installed (apt-get install python3-pandas)")
+    return _pd.DataFrame(data, columns=columns)
+
+
+class Model:
+    """A translated deck. Make one with csmp.load(path) or csmp.translate(text).
+
+    It is immutable: run() it as often as you like, from any number of threads, with other
+    values (`set=`). It pickles (by its text and options, translated again where it is
+    unpickled), so it travels to Dask workers and processes."""
+
+    def __init__(self, raw: "_csmp.Model", spec: Dict[str, Any]):
+        self._m = raw
+        self._spec = spec
+
+    # What translation found
+    @property
+    def ok(self) -> bool:
+        return self._m.ok
+
+    @property
+    def file(self) -> str:
+        return self._m.file
+
+    @property
+    def messages(self) -> List[Message]:
+        """Every diagnostic (warnings and notes too)."""
+        return self._m.messages
+
+    def messages_text(self, notes: bool = True) -> str:
+        return self._m.messages_text(notes)
+
+    @property
+    def parameters(self) -> Dict[str, DataValue]:
+        """Every PARAMETER, CONSTANT and INCON of the first run by name (the value that takes
+        effect, with where it is written)."""
+        return {v.name: v for v in self._m.parameters}
+
+    @property
+    def sort_listing(self) -> str:
+        """The OUTPUT VARIABLE SEQUENCE (as `csmp sort` prints it)."""
+        return self._m.sort_listing
+
+    @property
+    def run_count(self) -> int:
+        return self._m.run_count
+
+    @property
+    def print_variables(self) -> List[str]:
+        return self._m.print_variables
+
+    @property
+    def compiled(self) -> Dict[str, Any]:
+        """Compile mode's report: compiled, cached, milliseconds, library, ..."""
+        return self._m.compiled
+
+    def run(self, set: Optional[Mapping[str, float]] = None, *, listing: bool = True,
+            locate_finish: bool = False, loop_budget: Optional[int] = None,
+            check: bool = True) -> Result:
+        """Runs every run of the deck with `set` (NAME -> value) overriding PARAMETER,
+        CONSTANT, INCON, TABLE elements and TIMER values. Raises RunError when a run fails
+        (`check=False`: returns the Result with its status instead)."""
+        raw = self._m.run(_values(set), listing, locate_finish, loop_budget)
+        result = Result(raw)
+        if check and not result.ok:
+            raise RunError(result)
+        return result
+
+    def evaluate(self, name: str, *args: float) -> float:
+        """A deck FUNCTION's (or a pure built-in's) value at the arguments (`csmp fn`)."""
+        return self._m.evaluate(name, [float(a) for a in args])
+
+    def __reduce__(self):
+        return (_rebuild, (self._spec,))
+
+    def __repr__(self) -> str:
+        return f"<csmp.Model {self.file!r}: {'ok' if self.ok else 'errors'}, {self.run_count} run(s)>"
+
+
+def _values(set: Optional[Mapping[str, float]]) -> Dict[str, float]:
+    return {str(k).upper(): float(v) for k, v in (set or {}).items()}
+
+
+def _make(spec: Dict[str, Any], check: bool) -> Model:
+    if spec["kind"] == "load":
+        raw = _csmp.load(spec["path"], spec["fortran"], spec["set"], spec["compile"],
+                         spec["compile_cache"], spec["max_steps"], spec["loop_budget"])
+    else:
+        raw = _csmp.translate(spec["text"], spec["file"], spec["files"], spec["read_disk"],
+                              spec["fortran"], spec["set"], spec["compile"],
+                              spec["compile_cache"], spec["max_steps"], spec["loop_budget"])
+    m = Model(raw, spec)
+    if check and not raw.ok:
+        raise DeckError(raw.messages, raw.messages_text(False))
+    return m
+
+
+_rebuilt: Dict[str, Model] = {}
+_rebuilt_lock = threading.Lock()
+
+
+def _rebuild(spec: Dict[str, Any]) -> Model:
+    # A worker unpickles the same model for many tasks: translated once per process.
+    key = hashlib.sha256(repr(sorted(spec.items())).encode()).hexdigest()
+    with _rebuilt_lock:
+        m = _rebuilt.get(key)
+    if m is None:
+        m = _make(spec, check=False)
+        with _rebuilt_lock:
+            _rebuilt[key] = m
+    return m
+
+
+def _options(fortran, set, compile, compile_cache, max_steps, loop_budget) -> Dict[str, Any]:
+    return dict(fortran=bool(fortran), set=_values(set), compile=bool(compile),
+                compile_cache=str(compile_cache or ""), max_steps=max_steps,
+                loop_budget=loop_budget)
+
+
+def load(path: Union[str, os.PathLike], *, set: Optional[Mapping[str, float]] = None,
+         fortran: bool = False, compile: bool = False, compile_cache: str = "",
+         max_steps: Optional[float] = None, loop_budget: Optional[int] = None,
+         check: bool = True) -> Model:
+    """Reads and translates a deck from the disk (its INCLUDEs too, relative to it).
+
+    set: overrides for every run (`--set`); fortran: the deck's own FUNCTIONs even under
+    *CSMP NATIVE; compile: run as native code (`--compile`); max_steps, loop_budget: the
+    limits. Raises DeckError when the deck has errors (`check=False`: returns the model, whose
+    `ok` is False)."""
+    spec = dict(kind="load", path=os.fspath(path),
+                **_options(fortran, set, compile, compile_cache, max_steps, loop_budget))
+    return _make(spec, check)
+
+
+def translate(text: str, file: str = "deck.csmp", *, files: Optional[Mapping[str, str]] = None,
+              read_disk: bool = False, set: Optional[Mapping[str, float]] = None,
+              fortran: bool = False, compile: bool = False, compile_cache: str = "",
+              max_steps: Optional[float] = None, loop_budget: Optional[int] = None,
+              check: bool = True) -> Model:
+    """Translates a deck's text. `file` names it in messages and is where INCLUDE paths start;
+    `files` (path -> text) is what INCLUDE finds, and `read_disk=True` lets it read the disk
+    for the rest. Raises DeckError when the deck has errors (`check=False`: does not)."""
+    spec = dict(kind="text", text=text, file=file, files=dict(files or {}),
+                read_disk=bool(read_disk),
+                **_options(fortran, set, compile, compile_cache, max_steps, loop_budget))
+    return _make(spec, check)
+
+
+def load_native_module(path: str) -> None:
+    """Loads a native-function module (.so, as `csmp --load`): its functions join the registry
+    for every model translated after."""
+    why = _csmp.load_native_module(path)
+    if why:
+        raise OSError(why)
+
+
+# Sweeps ----------------------------------------------------------------------------------
+
+def _axis_text(name: str, values: Any) -> str:
+    if isinstance(values, str):  # "0.1:1:10", "1,2,5", "U(0,1)", "N(0.5,0.1)"
+        v = values.strip()
+        sep = "~" if v[:2].upper() in ("U(", "N(") else "="
+        return f"{name}{sep}{v}"
+    if np.isscalar(values):
+        values = [values]
+    return f"{name}=" + ",".join(repr(float(x)) for x in values)
+
+
+def plan(grid: Optional[Mapping[str, Any]] = None,
+         distributions: Optional[Mapping[str, str]] = None, samples: int = 0, seed: int = 1,
+         max_cases: int = 1_000_000) -> Tuple[List[str], np.ndarray]:
+    """The cases of a sweep, as `csmp sweep` plans them: (names, a (cases, names) array).
+
+    grid: NAME -> values (a list, an array, or the CLI's text "FIRST:LAST:COUNT" / "1,2,5");
+    every combination, the first name varying slowest. distributions: NAME -> "U(low,high)"
+    or "N(mean,sd)", drawn `samples` times per grid point from `seed` (the same numbers as
+    the CLI's --sample N --seed S)."""
+    axes = [_axis_text(n.upper(), v) for n, v in (grid or {}).items()]
+    for n, d in (distributions or {}).items():
+        axes.append(f"{n.upper()}~{d.strip()}")
+    names, cases = _csmp.plan(axes, int(samples), int(seed), int(max_cases))
+    return list(names), cases
+
+
+def _explicit(cases: Any) -> Tuple[List[str], np.ndarray]:
+    if _pd is not None and isinstance(cases, _pd.DataFrame):
+        return [str(c).upper() for c in cases.columns], cases.to_numpy(dtype=float)
+    rows = list(cases)
+    names = [str(k).upper() for k in rows[0]] if rows else []
+    data = np.array([[float(r[k]) for k in r] for r in rows], dtype=float).reshape(len(rows), len(names))
+    return names, data
+
+
+def _chunk(model: Model, names: List[str], cases: np.ndarray, first: int, last: int,
+           jobs: int) -> Dict[str, Any]:
+    return _csmp.sweep_table(model._m, names, cases, first, last, jobs)
+
+
+class SweepResult:
+    """A sweep without pandas: `columns` and `data` (the long table), `summary_columns`,
+    `summary`, `status`, `finish`, `message` (one per summary row)."""
+
+    def __init__(self, parts: Dict[str, Any]):
+        self.__dict__.update(parts)
+
+
+def _join(parts: List[Dict[str, Any]]) -> Dict[str, Any]:
+    out = dict(parts[0])
+    for key in ("data", "summary"):
+        out[key] = np.vstack([p[key] for p in parts])
+    for key in ("status", "finish", "message"):
+        out[key] = [x for p in parts for x in p[key]]
+    return out
+
+
+def sweep(model: Model, grid: Optional[Mapping[str, Any]] = None, *,
+          distributions: Optional[Mapping[str, str]] = None, samples: int = 0, seed: int = 1,
+          cases: Any = None, jobs: int = 0, client: Any = None, chunks: Optional[int] = None,
+          max_cases: int = 1_000_000):
+    """Runs `model` over a grid, a Monte Carlo sample (distributions + samples) or explicit
+    `cases` (a DataFrame or a list of dicts, one column per name).
+
+    Returns the long table as a pandas DataFrame, one row per print time of every run of every
+    case: CASE, the swept names, RUN, TIME, the PRINT variables (the numbers `csmp sweep
+    --csv` writes). `df.attrs["summary"]` is the summary: a row per case and run with STATUS
+    ('ok', 'failed', 'cancelled'), FINISH, END_TIME, final values, RANGE extremes and the
+    failure's MESSAGE. A failing case is in the summary and does not stop the others.
+
+    jobs: threads of this process (0: one per core). client: a dask.distributed Client: the
+    cases go to its workers in `chunks` pieces (default: 4 per worker thread), each worker
+    translating the model once; the result is the same, row for row."""
+    if cases is not None:
+        names, matrix = _explicit(cases)
+    else:
+        names, matrix = plan(grid, distributions, samples, seed, max_cases)
+    n = len(matrix)
+    if client is None:
+        parts = [_chunk(model, names, matrix, 0, n, int(jobs))]
+    else:
+        if chunks is None:
+            threads = sum(client.nthreads().values()) or 1
+            chunks = 4 * threads
+        chunks = max(1, min(int(chunks), n))
+        bounds = [(n * k // chunks, n * (k + 1) // chunks) for k in range(chunks)]
+        futures = client.map(_chunk, [model] * chunks, [names] * chunks, [matrix] * chunks,
+                             [a for a, _ in bounds], [b for _, b in bounds], [1] * chunks,
+                             pure=False)
+        parts = client.gather(futures)
+    joined = _join(parts) if len(parts) > 1 else parts[0]
+    if _pd is None:
+        return SweepResult(joined)
+    df = _frame(joined["data"], list(joined["columns"]))
+    for c in ("CASE", "RUN"):
+        if len(df):
+            df[c] = df[c].astype("int64")
+    summary = _frame(joined["summary"], list(joined["summary_columns"]))
+    run_at = summary.columns.get_loc("RUN")
+    summary.insert(run_at + 1, "STATUS", joined["status"])
+    summary.insert(run_at + 2, "FINISH", joined["finish"])
+    summary["MESSAGE"] = joined["message"]
+    if len(summary):
+        summary["CASE"] = summary["CASE"].astype("int64")
+        summary["RUN"] = summary["RUN"].astype("Int64")  # <NA>: a case that never ran
+    df.attrs["summary"] = summary
+    return df
