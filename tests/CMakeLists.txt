@@ -60,3 +60,29 @@ if(CSMP_NODE)
                                          ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
   endif()
 endif()
+
+# The Python module (python/): pytest from Debian, one CTest test per file of python/tests,
+# and the notebooks of examples/notebooks executed with nbclient (a failing cell fails).
+if(TARGET _csmp)
+  set(CSMP_PYTEST_ENV
+      PYTHONPATH=${CSMP_PYTHON_PATH} CSMP_EXE=$<TARGET_FILE:csmp>
+      CSMP_SOURCE_DIR=${CMAKE_SOURCE_DIR} CSMP_CACHE_DIR=${CMAKE_BINARY_DIR}/native-cache
+      OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+      OMPI_MCA_btl_vader_single_copy_mechanism=none MPLBACKEND=Agg)
+  file(GLOB CSMP_PYTESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(t ${CSMP_PYTESTS})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND ${CSMP_PYTHON} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${CSMP_PYTEST_ENV}" TIMEOUT 600)
+  endforeach()
+  file(GLOB CSMP_NOTEBOOKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/notebooks/*.ipynb)
+  foreach(nb ${CSMP_NOTEBOOKS})
+    get_filename_component(name ${nb} NAME_WE)
+    add_test(NAME notebook_${name}
+             COMMAND ${CSMP_PYTHON} ${CMAKE_SOURCE_DIR}/python/tests/run_notebook.py ${nb}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(notebook_${name} PROPERTIES ENVIRONMENT "${CSMP_PYTEST_ENV}" TIMEOUT 600)
+  endforeach()
+endif()
