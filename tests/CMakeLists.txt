@@ -18,7 +18,7 @@ foreach(src ${CSMP_UNIT_TESTS})
   add_dependencies(${name} csmp csmp_example_module)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
-foreach(t mat_writer_test output_safety_test)
+foreach(t mat_writer_test output_safety_test sweep_test)
   target_link_libraries(${t} PRIVATE PkgConfig::MATIO)
 endforeach()
 

@@ -201,8 +201,8 @@ int sweep_command(const SweepArgs& args, Loading how) {
         }
         if (report.failed_ > 0 && result == kOk) result = kRuntimeFailure;
         if (report.failed_ > 0 || report.cancelled_ > 0)
-            std::fprintf(stderr, "csmp: sweep: %zu cases ran, %zu failed, %zu not run\n",
-                         report.ok_, report.failed_, report.cancelled_);
+            std::fprintf(stderr, "csmp: sweep: %zu case%s ran, %zu failed, %zu not run\n",
+                         report.ok_, report.ok_ == 1 ? "" : "s", report.failed_, report.cancelled_);
         if (auto e = io::stream_error(stdout, "standard output"); !e.empty()) {
             std::fprintf(stderr, "csmp: error: %s\n", e.c_str());
             result = kIoError;
