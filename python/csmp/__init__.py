@@ -179,7 +179,10 @@ class Model:
             check: bool = True) -> Result:
         """Runs every run of the deck with `set` (NAME -> value) overriding PARAMETER,
         CONSTANT, INCON, TABLE elements and TIMER values. Raises RunError when a run fails
-        (`check=False`: returns the Result with its status instead)."""
+        (`check=False`: returns the Result with its status instead). A model that did not
+        translate raises DeckError (with its messages)."""
+        if check and not self._m.ok:
+            raise DeckError(self._m.messages, self._m.messages_text(False))
         raw = self._m.run(_values(set), listing, locate_finish, loop_budget)
         result = Result(raw)
         if check and not result.ok:
