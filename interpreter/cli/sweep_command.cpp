@@ -30,13 +30,21 @@ class Report {
         return true;
     }
 
-    void take(sweep::CaseOutcome&& c) {
-        const auto rows = sweep::summarise(layout_, c);
-        files_.take(c, rows);
+    // On the worker thread that ran the case: its rows for the files and the table, as text.
+    // `numbers`: keep the case's values too (the MAT file needs them; the text is enough for
+    // anything else an MPI rank sends to rank 0).
+    void render(sweep::CaseOutcome& c, bool numbers) const {
+        files_.render(c);
         if (table_) {
-            for (const auto& r : rows)
-                std::fputs(sweep::table_line(layout_, shown_, r).c_str(), stdout);
+            for (const auto& r : sweep::summarise(layout_, c))
+                c.rendered.table += sweep::table_line(layout_, shown_, r);
         }
+        if (!numbers) c.runs.clear();
+    }
+
+    void take(sweep::CaseOutcome&& c) {
+        files_.take(c);
+        if (table_) std::fputs(c.rendered.table.c_str(), stdout);
         if (c.status == sweep::CaseStatus::Failed) {
             ++failed_;
             std::fprintf(stderr, "csmp: case %zu (%s) failed: %s\n", c.index + 1,
@@ -153,7 +161,7 @@ int sweep_command(const SweepArgs& args, Loading how) {
         for (std::size_t i = 0; i < layout.variables.size() && i < 3; ++i)
             shown.push_back(layout.variables[i]);
     }
-    Report report(plan, layout, shown, !args.quiet && root, {args.csv, args.summary, args.mat});
+    Report report(plan, layout, shown, !args.quiet, {args.csv, args.summary, args.mat});
     if (root && !report.open(why)) {
         std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
         if (mpi) mpi->abort(kIoError);
@@ -169,6 +177,10 @@ int sweep_command(const SweepArgs& args, Loading how) {
     ro.loop_budget = how.limits.loop_instructions;
     ro.locate_finish = args.locate_finish;
     std::string outgoing; // a rank's outcomes, for rank 0
+    // Rank 0 writes the table for every rank, so the ranks render it too; they send the
+    // case's numbers only when rank 0 writes a MAT file.
+    const bool keep_numbers = root || !args.mat.empty();
+    ro.prepare = [&](sweep::CaseOutcome& c) { report.render(c, keep_numbers); };
     if (root)
         ro.deliver = [&](sweep::CaseOutcome&& c) { report.take(std::move(c)); };
     else

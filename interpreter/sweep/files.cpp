@@ -59,13 +59,26 @@ bool Files::open(std::string& why) {
     return true;
 }
 
-void Files::take(const CaseOutcome& c, const std::vector<SummaryRow>& rows) {
-    if (csv_) csv_->write(long_csv(layout_, c));
-    if (summary_) {
-        for (const auto& r : rows)
-            summary_->write(summary_csv(layout_, r));
+void Files::render(CaseOutcome& c) const {
+    if (!names_.csv.empty()) c.rendered.csv = long_csv(layout_, c);
+    if (!names_.summary.empty()) {
+        for (const auto& r : summarise(layout_, c))
+            c.rendered.summary += summary_csv(layout_, r);
     }
+    c.rendered.done = true;
+}
+
+void Files::take(const CaseOutcome& c) {
+    if (!c.rendered.done && (csv_ || summary_)) {
+        CaseOutcome copy = c;
+        render(copy);
+        take(copy);
+        return;
+    }
+    if (csv_) csv_->write(c.rendered.csv);
+    if (summary_) summary_->write(c.rendered.summary);
     if (!mat_) return;
+    const auto rows = summarise(layout_, c);
     scratch_.clear();
     const std::size_t n = long_rows(layout_, c, scratch_);
     const std::size_t width = layout_.long_columns().size();

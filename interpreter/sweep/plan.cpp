@@ -1,5 +1,6 @@
 #include "sweep/plan.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -137,6 +138,7 @@ std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases) {
     std::vector<const Axis*> grid, random;
     for (const auto& a : spec.axes) {
         if (!seen.insert(a.name).second) return a.name + " is swept twice";
+        if (a.kind == Axis::Kind::Grid && a.values.empty()) return a.name + " has no values";
         (a.kind == Axis::Kind::Grid ? grid : random).push_back(&a);
         plan.names.push_back(a.name);
     }
@@ -152,7 +154,7 @@ std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases) {
         return "the sweep has " + std::to_string(static_cast<unsigned long long>(count)) +
                " cases, more than the limit of " + std::to_string(max_cases);
     const auto n = static_cast<std::size_t>(count);
-    const std::size_t per_point = random.empty() ? 1 : spec.samples;
+    const std::size_t per_point = random.empty() ? 1 : std::max<std::size_t>(1, spec.samples);
     plan.cases.assign(n, std::vector<double>(spec.axes.size()));
     for (std::size_t i = 0; i < n; ++i) {
         // The grid point (first axis slowest), then the draws of case i.

@@ -126,6 +126,7 @@ Totals run_cases(const Model& model, const Plan& plan, const RunnerOptions& o) {
             const std::size_t i = next.fetch_add(1);
             if (i >= last) return;
             CaseOutcome c = run_case(model, plan, i, o);
+            if (o.prepare) o.prepare(c);
             std::lock_guard<std::mutex> hold(lock);
             early.emplace(i, std::move(c));
             for (auto it = early.find(due); it != early.end(); it = early.find(due)) {

@@ -27,6 +27,14 @@ struct CaseOutcome {
     CaseStatus status = CaseStatus::Ok;
     std::string failure;       // why it failed: the message as the CLI prints it (no newline)
     std::vector<RunData> runs; // each: names = its PRINT list, time and columns at print rows
+    // The case's rows as the host writes them, made by RunnerOptions::prepare on the worker
+    // thread that ran it (formatting the 15 million numbers of a 1000-case F/A-18 sweep is
+    // work to share, not to do in the one thread that writes), or by an MPI rank before it
+    // sends them.
+    struct Rendered {
+        bool done = false;
+        std::string csv, summary, table;
+    } rendered;
 };
 
 struct RunnerOptions {
@@ -35,6 +43,9 @@ struct RunnerOptions {
     const std::atomic<bool>* cancel = nullptr; // set: cases not started are Cancelled
     std::optional<std::int64_t> loop_budget;
     bool locate_finish = false;
+    // Called on the worker thread that ran the case, as soon as it is done (in any order, on
+    // several threads at once): what can be done before its turn (rendering its rows).
+    std::function<void(CaseOutcome&)> prepare;
     // Called in case order, never two at once (from whichever worker finished the case that
     // was next due).
     std::function<void(CaseOutcome&&)> deliver;

@@ -92,6 +92,10 @@ void append(std::string& out, const CaseOutcome& c) {
         w.raw(static_cast<std::int64_t>(r.steps));
         w.raw(static_cast<std::int64_t>(r.passes));
     }
+    w.raw(static_cast<std::int32_t>(c.rendered.done));
+    w.text(c.rendered.csv);
+    w.text(c.rendered.summary);
+    w.text(c.rendered.table);
 }
 
 bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out) {
@@ -142,6 +146,12 @@ bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out) {
             r.passes = static_cast<long>(passes);
             c.runs.push_back(std::move(r));
         }
+        std::int32_t rendered = 0;
+        g.raw(rendered);
+        c.rendered.done = rendered != 0;
+        g.text(c.rendered.csv);
+        g.text(c.rendered.summary);
+        g.text(c.rendered.table);
         if (g.ok) out.push_back(std::move(c));
     }
     return g.ok;

@@ -123,3 +123,14 @@ def test_under_mpirun_a_module_that_does_not_load_is_an_error(mpi, tmp_path, msd
     assert p.returncode != 0
     assert f"started under MPI, but its module '{bogus}' does not load" in p.stderr
     assert not c.exists()
+
+
+def test_mpirun_prints_the_table_and_writes_the_mat_file_of_the_threads(mpi, cli, tmp_path,
+                                                                          msd_deck):
+    # The other ranks render their table lines and send the numbers only for --mat.
+    args = ["sweep", msd_deck, "--set", "K=4:16:3", "--set", "C=1,2"]
+    p = mpi([*args, "--mat", tmp_path / "mpi.mat"])
+    q = cli([*args, "--mat", tmp_path / "threads.mat", "--jobs", "2"])
+    assert p.stdout == q.stdout and p.stdout.count("\n") == 1 + 6 * 2
+    # (the first 128 bytes are the MAT header: the same text, no time stamp)
+    assert (tmp_path / "mpi.mat").read_bytes() == (tmp_path / "threads.mat").read_bytes()
