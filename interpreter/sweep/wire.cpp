@@ -62,7 +62,7 @@ struct Get {
 
 void append(std::string& out, const CaseOutcome& c) {
     Put w{out};
-    w.size(c.index);
+    w.raw(static_cast<std::uint64_t>(c.index));
     w.numbers(c.values);
     w.raw(static_cast<std::int32_t>(c.status));
     w.text(c.failure);
@@ -102,7 +102,9 @@ bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out) {
     Get g{bytes.data(), bytes.data() + bytes.size()};
     while (g.ok && g.p < g.end) {
         CaseOutcome c;
-        c.index = g.size();
+        std::uint64_t index = 0; // (a number, not a size: not bounded by the bytes left)
+        g.raw(index);
+        c.index = static_cast<std::size_t>(index);
         g.numbers(c.values);
         std::int32_t status = 0;
         g.raw(status);

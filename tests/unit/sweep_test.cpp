@@ -3,6 +3,7 @@
 // failing case reported without stopping the others, and the MAT file read back by matio.
 #include "sweep/merge.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/wire.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -106,6 +107,52 @@ TEST(SweepPlan, ShardsAreContiguousAndCoverEveryCaseOnce) {
     EXPECT_EQ(n, 5u);
     for (const char* t : {"0/5", "6/5", "2", "a/b", "1/0"})
         EXPECT_NE(sw::parse_shard(t, k, n), "") << t;
+}
+
+// What MPI ranks send: every field back, bit for bit; a late case without its numbers (an
+// index larger than the bytes that follow it) too; a buffer cut short is refused.
+TEST(SweepWire, OutcomesRoundTrip) {
+    sw::CaseOutcome a;
+    a.index = 999999;
+    a.values = {0.1, -0.0};
+    a.status = sw::CaseStatus::Failed;
+    a.failure = "d.csmp:3:1: error: run 2: it failed";
+    csmp::RunData r;
+    r.number = 2;
+    r.names = {"X", "Y"};
+    r.printed = 2;
+    r.time = {0, 0.5};
+    r.columns = {{1, 2}, {3, std::nan("")}};
+    r.finish_variable = "TIME";
+    r.end_time = 0.5;
+    r.ranges = {{"X", 1, 0, 2, 0.5}};
+    a.runs = {r};
+    a.rendered = {true, "1,0.1,-0,2,0,1,3\n", "", "table\n"};
+    sw::CaseOutcome b;
+    b.index = 1234567;
+    b.values = {7};
+    b.rendered.done = true;
+    std::string bytes;
+    sw::append(bytes, a);
+    sw::append(bytes, b);
+    std::vector<sw::CaseOutcome> back;
+    ASSERT_TRUE(sw::read_all(bytes, back));
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[0].index, a.index);
+    EXPECT_TRUE(std::signbit(back[0].values[1]));
+    EXPECT_EQ(back[0].failure, a.failure);
+    EXPECT_EQ(back[0].status, a.status);
+    ASSERT_EQ(back[0].runs.size(), 1u);
+    EXPECT_EQ(back[0].runs[0].names, r.names);
+    EXPECT_EQ(back[0].runs[0].columns[0], r.columns[0]);
+    EXPECT_TRUE(std::isnan(back[0].runs[0].columns[1][1]));
+    EXPECT_EQ(back[0].runs[0].ranges[0].max_time, 0.5);
+    EXPECT_EQ(back[0].rendered.csv, a.rendered.csv);
+    EXPECT_EQ(back[0].rendered.table, a.rendered.table);
+    EXPECT_EQ(back[1].index, b.index);
+    EXPECT_TRUE(back[1].runs.empty());
+    back.clear();
+    EXPECT_FALSE(sw::read_all(bytes.substr(0, bytes.size() - 3), back));
 }
 
 // dX/dt = -K*X, X(0) = X0: two runs (the second with FINTIM 2), RANGE X.
