@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace csmp::sweep {
@@ -22,10 +23,13 @@ std::string trim(const std::string& s) {
 bool number(const std::string& text, double& v) {
     const std::string t = trim(text);
     if (t.empty()) return false;
-    const char* first = t.data();
-    if (*first == '+') ++first; // from_chars takes no '+'
-    const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
-    return ec == std::errc() && end == t.data() + t.size() && std::isfinite(v);
+    // strtod, not from_chars: the WebAssembly build's libc++ has no floating from_chars.
+    // (csmp never changes the C locale, so the decimal point is '.'.)
+    char* end = nullptr;
+    v = std::strtod(t.c_str(), &end);
+    return end == t.c_str() + t.size() && std::isfinite(v) &&
+           (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '+' || t[0] == '-' ||
+            t[0] == '.');
 }
 
 bool whole(const std::string& text, std::size_t& v) {
