@@ -26,6 +26,16 @@ std::vector<std::string> summary_fields(const Layout& l) {
     return f;
 }
 
+// Starts a struct of column vectors (TIME first, then `fields`) in the MAT file.
+void begin_struct(output::MatWriter& mat, const char* name, const char* title,
+                  std::vector<std::string> fields) {
+    output::RunHeader h;
+    h.title = title;
+    h.names = std::move(fields);
+    mat.name_next_struct(name);
+    mat.begin_run(h);
+}
+
 } // namespace
 
 bool Files::open(std::string& why) {
@@ -49,12 +59,7 @@ bool Files::open(std::string& why) {
             why = mat_->error();
             return false;
         }
-        output::RunHeader h;
-        h.run = 1;
-        h.title = "csmp sweep: the long table";
-        h.names = long_fields(layout_);
-        mat_->name_next_struct("sweep");
-        mat_->begin_run(h);
+        begin_struct(*mat_, "sweep", "csmp sweep: the long table", long_fields(layout_));
     }
     return true;
 }
@@ -111,12 +116,7 @@ bool Files::close(std::string& why) {
     }
     if (mat_) {
         mat_->end_run({});
-        output::RunHeader h;
-        h.run = 2;
-        h.title = "csmp sweep: the summary";
-        h.names = summary_fields(layout_);
-        mat_->name_next_struct("summary");
-        mat_->begin_run(h);
+        begin_struct(*mat_, "summary", "csmp sweep: the summary", summary_fields(layout_));
         for (const auto& v : mat_summary_)
             mat_->row(v[0], std::vector<double>(v.begin() + 1, v.end()), {});
         mat_->end_run({});
