@@ -117,6 +117,9 @@ std::string parse_axis(const std::string& text_in, Axis& out) {
         std::size_t n = 0;
         if (!number(parts[0], first) || !number(parts[1], last) || !whole(parts[2], n) || n < 1)
             return "'" + text + "': FIRST:LAST:COUNT wants two numbers and a count >= 1";
+        if (n > kMaxAxisValues)
+            return "'" + text + "': more than " + std::to_string(kMaxAxisValues) +
+                   " values on one axis";
         if (n == 1 && first != last)
             return "'" + text + "': one value between two different ends; give COUNT >= 2";
         for (std::size_t i = 0; i < n; ++i)

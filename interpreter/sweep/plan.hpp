@@ -37,6 +37,10 @@ struct Plan {
     std::vector<std::vector<double>> cases; // cases[i][j]: names[j]'s value in case i+1
 };
 
+// The most values one axis may list (its values are made before the plan's case limit is
+// applied; a sweep is refused long before this by --max-cases).
+constexpr std::size_t kMaxAxisValues = 10'000'000;
+
 // Reads one axis: "K=0.1:1.0:10", "K=1,2,5", "K=3", "K~U(0.1,1)", "K~N(0.5,0.1)".
 // "" or why not.
 std::string parse_axis(const std::string& text, Axis& out);

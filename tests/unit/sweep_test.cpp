@@ -43,7 +43,7 @@ TEST(SweepPlan, AxesReadAsTheCliWritesThem) {
     EXPECT_EQ(axis("K~n(0.5, 0.1)").kind, sw::Axis::Kind::Normal);
     sw::Axis bad;
     for (const char* t : {"K", "K=", "K=1:2", "K=1:2:0", "K=a,b", "K~U(1,0)", "K~N(0,0)",
-                          "K~X(0,1)", "K~U(1)", "=3", "K=inf", "1K=2"})
+                          "K~X(0,1)", "K~U(1)", "=3", "K=inf", "1K=2", "K=0:1:100000000000"})
         EXPECT_NE(sw::parse_axis(t, bad), "") << t;
 }
 
