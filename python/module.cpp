@@ -11,7 +11,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 namespace py = pybind11;
 
@@ -41,6 +46,47 @@ py::array_t<double> matrix(const csmp::RunData& r) {
             m(static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(c)) =
                 k < r.columns[c].size() ? r.columns[c][k] : NAN;
     return a;
+}
+
+// Runs `work` without the GIL on a thread of its own while this thread waits, waking every
+// 50 ms to let Python handle its signals: Ctrl-C (KeyboardInterrupt) sets `cancel`, which
+// stops the run at the end of its step (a sweep starts no other case), and is raised when the
+// work has stopped. Without this a long sweep in a notebook could not be interrupted.
+template <class F> void interruptible(std::atomic<bool>& cancel, F&& work) {
+    std::mutex m;
+    std::condition_variable cv;
+    bool done = false;
+    std::exception_ptr failure;
+    std::thread t([&] {
+        try {
+            work();
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        std::lock_guard<std::mutex> hold(m);
+        done = true;
+        cv.notify_one();
+    });
+    bool interrupted = false;
+    for (;;) {
+        bool finished = false;
+        {
+            py::gil_scoped_release free;
+            std::unique_lock<std::mutex> hold(m);
+            finished = cv.wait_for(hold, std::chrono::milliseconds(50), [&] { return done; });
+        }
+        if (finished) break;
+        if (!interrupted && PyErr_CheckSignals() != 0) { // (only the main thread sees signals)
+            interrupted = true;
+            cancel.store(true);
+        }
+    }
+    {
+        py::gil_scoped_release free;
+        t.join();
+    }
+    if (interrupted) throw py::error_already_set();
+    if (failure) std::rethrow_exception(failure);
 }
 
 const char* status_name(csmp::RunStatus s) {
@@ -124,9 +170,10 @@ py::dict sweep_table(const csmp::Model& model, const std::vector<std::string>& n
     std::size_t rows = 0;
     std::vector<std::vector<double>> summary;
     std::vector<std::string> status, finish, message;
-    {
-        py::gil_scoped_release free;
+    std::atomic<bool> cancel{false};
+    interruptible(cancel, [&] {
         csmp::sweep::RunnerOptions o;
+        o.cancel = &cancel;
         o.jobs = jobs;
         o.first = first;
         o.last = last;
@@ -140,7 +187,7 @@ py::dict sweep_table(const csmp::Model& model, const std::vector<std::string>& n
             }
         };
         csmp::sweep::run_cases(model, p, o);
-    }
+    });
     const auto columns = layout.long_columns();
     py::array_t<double> data(
         {static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns.size())});
@@ -286,8 +333,11 @@ PYBIND11_MODULE(_csmp, m) {
                 o.listing_text = listing;
                 o.locate_finish = locate_finish;
                 o.loop_budget = loop_budget;
-                py::gil_scoped_release free;
-                return x.run(o);
+                std::atomic<bool> cancel{false};
+                o.cancel = &cancel;
+                csmp::Result r;
+                interruptible(cancel, [&] { r = x.run(o); });
+                return r;
             },
             py::arg("set") = std::map<std::string, double>{}, py::arg("listing") = true,
             py::arg("locate_finish") = false, py::arg("loop_budget") = py::none())

@@ -157,3 +157,30 @@ def test_two_threads_run_long_models_at_once(exact, fig4_01_deck):
         threaded = list(pool.map(go, sets))
     for s, got, want in zip(sets, threaded, serial):
         assert_same(exact, got, want, str(s))
+
+
+def test_ctrl_c_stops_a_long_sweep_and_a_long_run(fig4_01_deck):
+    """KeyboardInterrupt (Ctrl-C in a notebook) reaches a sweep and a run while they run
+    without the GIL: no case is started after it, and it is raised to the caller."""
+    import _thread
+    import time
+
+    m = csmp.load(fig4_01_deck)
+    # 100,000 cases would take minutes; the interrupt comes after 0.3 s.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        csmp.sweep(m, grid={"QC": "200:400:1000", "PS": "800:1000:100"}, jobs=2)
+    assert time.monotonic() - started < 60
+    timer.join()
+    # A run of 4,000 simulated seconds (about 10 s of work) is stopped too.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        m.run(set={"FINTIM": 4000.0}, listing=False)
+    assert time.monotonic() - started < 60
+    timer.join()
+    # The model is still good afterwards.
+    assert m.run(listing=False).ok
