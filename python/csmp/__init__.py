@@ -352,6 +352,9 @@ def sweep(model: Model, grid: Optional[Mapping[str, Any]] = None, *,
     jobs: threads of this process (0: one per core). client: a dask.distributed Client: the
     cases go to its workers in `chunks` pieces (default: 4 per worker thread), each worker
     translating the model once; the result is the same, row for row."""
+    if isinstance(samples, Mapping):
+        raise TypeError("samples is the number of draws; give the distributions as "
+                        "distributions={'K': 'U(0.1,1)'}")
     if cases is not None:
         names, matrix = _explicit(cases)
     else:

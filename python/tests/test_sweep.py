@@ -209,3 +209,9 @@ def test_a_sweep_of_no_cases(msd):
     df = csmp.sweep(msd, cases=pd.DataFrame({"K": []}), jobs=1)
     assert len(df) == 0 and len(df.attrs["summary"]) == 0
     assert list(df.columns) == ["CASE", "K", "RUN", "TIME", "F", "X", "XD", "XC", "ERR"]
+
+
+def test_samples_is_a_count_not_the_distributions(msd_deck):
+    m = csmp.load(msd_deck)
+    with pytest.raises(TypeError, match="distributions="):
+        csmp.sweep(m, samples={"K": "U(1,2)"})
