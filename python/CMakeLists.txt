@@ -16,18 +16,13 @@ set(CSMP_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/csmp)
 pybind11_add_module(_csmp module.cpp)
 target_link_libraries(_csmp PRIVATE csmp_api)
 set_target_properties(_csmp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CSMP_PYTHON_DIR})
+# The package's Python files beside the module, copied again at every build when they change
+# (a target without outputs runs each time; copy_if_different leaves equal files alone).
 set(CSMP_PYTHON_FILES __init__.py _csmp.pyi py.typed)
-foreach(f ${CSMP_PYTHON_FILES})
-  add_custom_command(TARGET _csmp POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/csmp/${f}
-            ${CSMP_PYTHON_DIR}/${f})
-endforeach()
-# A change to the package's Python files alone copies them again.
+list(TRANSFORM CSMP_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/csmp/)
 add_custom_target(csmp_python_files ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CSMP_PYTHON_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different
-          ${CMAKE_CURRENT_SOURCE_DIR}/csmp/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/csmp/_csmp.pyi
-          ${CMAKE_CURRENT_SOURCE_DIR}/csmp/py.typed ${CSMP_PYTHON_DIR}/
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/csmp/__init__.py)
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CSMP_PYTHON_FILES} ${CSMP_PYTHON_DIR}/)
+add_dependencies(_csmp csmp_python_files)
 set(CSMP_PYTHON ${Python_EXECUTABLE} PARENT_SCOPE)
 set(CSMP_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

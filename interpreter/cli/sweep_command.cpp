@@ -34,11 +34,13 @@ class Report {
     // `numbers`: keep the case's values too (the MAT file needs them; the text is enough for
     // anything else an MPI rank sends to rank 0).
     void render(sweep::CaseOutcome& c, bool numbers) const {
-        files_.render(c);
+        const auto rows = sweep::summarise(layout_, c);
+        c.rendered = files_.render(c, rows);
         if (table_) {
-            for (const auto& r : sweep::summarise(layout_, c))
+            for (const auto& r : rows)
                 c.rendered.table += sweep::table_line(layout_, shown_, r);
         }
+        c.csv.clear(); // rendered
         if (!numbers) c.runs.clear();
     }
 
@@ -128,6 +130,7 @@ int sweep_command(const SweepArgs& args, Loading how) {
         return kUsage;
     }
     const bool root = !mpi || mpi->rank() == 0;
+    const std::size_t total = last - first; // the cases of this sweep (or shard), every rank's
     if (mpi) {
         const auto [a, b] =
             sweep::shard_range(last - first, static_cast<std::size_t>(mpi->rank()) + 1,
@@ -167,7 +170,7 @@ int sweep_command(const SweepArgs& args, Loading how) {
         if (mpi) mpi->abort(kIoError);
         return kIoError;
     }
-    report.set_total(mpi ? plan.cases.size() : last - first);
+    report.set_total(total);
 
     sweep::RunnerOptions ro;
     ro.jobs = args.jobs_given ? args.jobs : (mpi ? 1u : 0u);
@@ -176,6 +179,7 @@ int sweep_command(const SweepArgs& args, Loading how) {
     ro.cancel = &g_stop;
     ro.loop_budget = how.limits.loop_instructions;
     ro.locate_finish = args.locate_finish;
+    ro.csv = !args.csv.empty();
     std::string outgoing; // a rank's outcomes, for rank 0
     // Rank 0 writes the table for every rank, so the ranks render it too; they send the
     // case's numbers only when rank 0 writes a MAT file.
@@ -225,10 +229,10 @@ int sweep_command(const SweepArgs& args, Loading how) {
 }
 
 int merge_command(const std::string& output, const std::vector<std::string>& inputs) {
-    if (auto why = sweep::merge_files(inputs, output); !why.empty()) {
+    bool io_error = false;
+    if (auto why = sweep::merge_files(inputs, output, io_error); !why.empty()) {
         std::fprintf(stderr, "csmp: error: merge: %s\n", why.c_str());
-        return why.rfind("cannot read", 0) == 0 || why.rfind("cannot write", 0) == 0 ? kIoError
-                                                                                     : kUsage;
+        return io_error ? kIoError : kUsage;
     }
     return kOk;
 }

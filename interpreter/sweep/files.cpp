@@ -4,25 +4,18 @@ namespace csmp::sweep {
 
 namespace {
 
-// The MAT structs' names after TIME (which MatWriter puts first).
+// The MAT structs' fields after TIME (which MatWriter puts first): the long table's columns
+// but TIME; the summary's numeric columns with STATUS where END_TIME stands (END_TIME is
+// the struct's TIME).
 std::vector<std::string> long_fields(const Layout& l) {
-    std::vector<std::string> f{"CASE"};
-    f.insert(f.end(), l.swept.begin(), l.swept.end());
-    f.emplace_back("RUN");
-    f.insert(f.end(), l.variables.begin(), l.variables.end());
+    auto f = l.long_columns();
+    f.erase(f.begin() + static_cast<std::ptrdiff_t>(time_column(l)));
     return f;
 }
 
 std::vector<std::string> summary_fields(const Layout& l) {
-    std::vector<std::string> f{"CASE"};
-    f.insert(f.end(), l.swept.begin(), l.swept.end());
-    f.emplace_back("RUN");
-    f.emplace_back("STATUS");
-    f.insert(f.end(), l.variables.begin(), l.variables.end());
-    for (const auto& r : l.ranges) {
-        f.push_back(r + "_MIN");
-        f.push_back(r + "_MAX");
-    }
+    auto f = l.summary_numeric_columns();
+    f[time_column(l)] = "STATUS";
     return f;
 }
 
@@ -64,30 +57,29 @@ bool Files::open(std::string& why) {
     return true;
 }
 
-void Files::render(CaseOutcome& c) const {
-    if (!names_.csv.empty()) c.rendered.csv = long_csv(layout_, c);
+CaseOutcome::Rendered Files::render(const CaseOutcome& c,
+                                    const std::vector<SummaryRow>& rows) const {
+    CaseOutcome::Rendered out;
+    if (!names_.csv.empty()) out.csv = long_csv(c);
     if (!names_.summary.empty()) {
-        for (const auto& r : summarise(layout_, c))
-            c.rendered.summary += summary_csv(layout_, r);
+        for (const auto& r : rows)
+            out.summary += summary_csv(layout_, r);
     }
-    c.rendered.done = true;
+    out.done = true;
+    return out;
 }
 
 void Files::take(const CaseOutcome& c) {
-    if (!c.rendered.done && (csv_ || summary_)) {
-        CaseOutcome copy = c;
-        render(copy);
-        take(copy);
-        return;
-    }
-    if (csv_) csv_->write(c.rendered.csv);
-    if (summary_) summary_->write(c.rendered.summary);
+    const auto rows = c.rendered.done && !mat_ ? std::vector<SummaryRow>{} : summarise(layout_, c);
+    const CaseOutcome::Rendered fresh = c.rendered.done ? CaseOutcome::Rendered{} : render(c, rows);
+    const CaseOutcome::Rendered& text = c.rendered.done ? c.rendered : fresh;
+    if (csv_) csv_->write(text.csv);
+    if (summary_) summary_->write(text.summary);
     if (!mat_) return;
-    const auto rows = summarise(layout_, c);
     scratch_.clear();
     const std::size_t n = long_rows(layout_, c, scratch_);
     const std::size_t width = layout_.long_columns().size();
-    const std::size_t time_at = 1 + layout_.swept.size() + 1; // CASE, swept, RUN, TIME
+    const std::size_t time_at = time_column(layout_);
     std::vector<double> row;
     for (std::size_t k = 0; k < n; ++k) {
         const double* r = scratch_.data() + k * width;
@@ -97,7 +89,7 @@ void Files::take(const CaseOutcome& c) {
     }
     for (const auto& s : rows) {
         std::vector<double> v = s.numeric(); // CASE, swept, RUN, END_TIME, finals, ranges
-        const std::size_t end_at = 1 + layout_.swept.size() + 1;
+        const std::size_t end_at = time_column(layout_);
         const double end_time = v[end_at];
         v[end_at] = s.status == CaseStatus::Ok ? 0 : s.status == CaseStatus::Failed ? 1 : 2;
         v.insert(v.begin(), end_time); // TIME first, as MatWriter's rows have it

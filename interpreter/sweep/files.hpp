@@ -28,9 +28,11 @@ class Files {
     Files(Layout layout, FileNames names) : layout_(std::move(layout)), names_(std::move(names)) {}
     // Makes the files (their temporaries) and writes the headers; false with `why`.
     bool open(std::string& why);
-    // Renders the case's CSV rows (c.rendered) for the files asked for; safe on any thread.
-    void render(CaseOutcome& c) const;
-    // Writes the case (its rendered rows, else rendering them now).
+    // The case's rows as text for the files asked for (its CSV rows need RunnerOptions::csv),
+    // from its summary rows; safe on any thread (RunnerOptions::prepare).
+    [[nodiscard]] CaseOutcome::Rendered render(const CaseOutcome& c,
+                                               const std::vector<SummaryRow>& rows) const;
+    // Writes the case: its rendered rows, else renders them now.
     void take(const CaseOutcome& c);
     // Completes every file; false with `why` (the first failure) when one cannot be written.
     bool close(std::string& why);

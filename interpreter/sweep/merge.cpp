@@ -26,7 +26,9 @@ bool case_of(const std::string& text, std::size_t at, std::size_t& c) {
 
 } // namespace
 
-std::string merge_files(const std::vector<std::string>& inputs, const std::string& output) {
+std::string merge_files(const std::vector<std::string>& inputs, const std::string& output,
+                        bool& io_error) {
+    io_error = false;
     if (inputs.empty()) return "no files to merge";
     std::vector<Shard> shards;
     std::string header;
@@ -36,7 +38,10 @@ std::string merge_files(const std::vector<std::string>& inputs, const std::strin
         s.path = path;
         std::string why;
         auto text = io::read_text_file(path, why);
-        if (!text) return "cannot read '" + path + "': " + why;
+        if (!text) {
+            io_error = true;
+            return "cannot read '" + path + "': " + why;
+        }
         s.text = std::move(*text);
         if (!s.text.empty() && s.text.back() != '\n')
             return "'" + path + "' ends in the middle of a row (is the shard finished?)";
@@ -85,12 +90,14 @@ std::string merge_files(const std::vector<std::string>& inputs, const std::strin
         last = s.last;
     }
     io::AtomicFile out(output);
-    if (!out.open()) return out.error();
-    out.write(header);
-    for (const auto& s : shards)
-        out.write(s.text.data() + s.body, s.text.size() - s.body);
-    if (!out.commit()) return out.error();
-    return "";
+    if (out.open()) {
+        out.write(header);
+        for (const auto& s : shards)
+            out.write(s.text.data() + s.body, s.text.size() - s.body);
+        if (out.commit()) return "";
+    }
+    io_error = true;
+    return out.error();
 }
 
 } // namespace csmp::sweep

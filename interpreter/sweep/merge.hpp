@@ -11,7 +11,9 @@
 
 namespace csmp::sweep {
 
-// "" or why the files cannot be merged (nothing is written then).
-std::string merge_files(const std::vector<std::string>& inputs, const std::string& output);
+// "" or why the files cannot be merged (nothing is written then); `io_error` says that the
+// reason is a file that could not be read or written (not what the files hold).
+std::string merge_files(const std::vector<std::string>& inputs, const std::string& output,
+                        bool& io_error);
 
 } // namespace csmp::sweep

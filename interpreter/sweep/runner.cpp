@@ -80,12 +80,13 @@ CaseOutcome run_case(const Model& model, const Plan& plan, std::size_t index,
     for (std::size_t j = 0; j < plan.names.size(); ++j)
         ro.set[plan.names[j]] = c.values[j];
     ro.listing_text = false;
-    ro.csv_text = false;
+    ro.csv_text = o.csv;
     ro.cancel = o.cancel;
     ro.loop_budget = o.loop_budget;
     ro.locate_finish = o.locate_finish;
     Result r = model.run(ro);
     c.runs = std::move(r.runs);
+    if (o.csv) c.csv = r.csv.substr(std::min(r.csv.size(), r.csv.find('\n') + 1));
     for (auto& run : c.runs)
         keep_printed(run);
     switch (r.status) {
@@ -109,14 +110,13 @@ CaseOutcome run_case(const Model& model, const Plan& plan, std::size_t index,
     return c;
 }
 
-Totals run_cases(const Model& model, const Plan& plan, const RunnerOptions& o) {
+void run_cases(const Model& model, const Plan& plan, const RunnerOptions& o) {
     const std::size_t first = std::min(o.first, plan.cases.size());
     const std::size_t last = std::clamp(o.last, first, plan.cases.size());
     unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
     jobs =
         static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, last - first)));
 
-    Totals totals;
     std::atomic<std::size_t> next{first};
     std::mutex lock;
     std::size_t due = first;                  // the next case to deliver
@@ -133,9 +133,6 @@ Totals run_cases(const Model& model, const Plan& plan, const RunnerOptions& o) {
                 CaseOutcome ready = std::move(it->second);
                 early.erase(it);
                 ++due;
-                (ready.status == CaseStatus::Ok       ? totals.ok
-                 : ready.status == CaseStatus::Failed ? totals.failed
-                                                      : totals.cancelled)++;
                 if (o.deliver) o.deliver(std::move(ready));
             }
         }
@@ -146,7 +143,6 @@ Totals run_cases(const Model& model, const Plan& plan, const RunnerOptions& o) {
     work();
     for (auto& t : pool)
         t.join();
-    return totals;
 }
 
 } // namespace csmp::sweep

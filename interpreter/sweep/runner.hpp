@@ -27,6 +27,9 @@ struct CaseOutcome {
     CaseStatus status = CaseStatus::Ok;
     std::string failure;       // why it failed: the message as the CLI prints it (no newline)
     std::vector<RunData> runs; // each: names = its PRINT list, time and columns at print rows
+    // With RunnerOptions::csv: the rows `csmp run --csv` writes for the case's values (made by
+    // the run's own CSV writer; its header line dropped).
+    std::string csv;
     // The case's rows as the host writes them, made by RunnerOptions::prepare on the worker
     // thread that ran it (formatting the 15 million numbers of a 1000-case F/A-18 sweep is
     // work to share, not to do in the one thread that writes), or by an MPI rank before it
@@ -43,6 +46,7 @@ struct RunnerOptions {
     const std::atomic<bool>* cancel = nullptr; // set: cases not started are Cancelled
     std::optional<std::int64_t> loop_budget;
     bool locate_finish = false;
+    bool csv = false; // keep each case's CSV rows (CaseOutcome::csv)
     // Called on the worker thread that ran the case, as soon as it is done (in any order, on
     // several threads at once): what can be done before its turn (rendering its rows).
     std::function<void(CaseOutcome&)> prepare;
@@ -51,15 +55,11 @@ struct RunnerOptions {
     std::function<void(CaseOutcome&&)> deliver;
 };
 
-struct Totals {
-    std::size_t ok = 0, failed = 0, cancelled = 0;
-};
-
 // The runs of one case (also what a Dask worker or an MPI rank does per case).
 CaseOutcome run_case(const Model& model, const Plan& plan, std::size_t index,
                      const RunnerOptions& options);
 
-Totals run_cases(const Model& model, const Plan& plan, const RunnerOptions& options);
+void run_cases(const Model& model, const Plan& plan, const RunnerOptions& options);
 
 // Why no case of the plan can run: case 1's errors when every case's overrides are refused
 // (a name the deck does not have); empty when some case can run. A value bad in some cases

@@ -66,15 +66,9 @@ std::vector<std::string> Layout::summary_numeric_columns() const {
 }
 
 std::vector<std::string> Layout::summary_columns() const {
-    std::vector<std::string> c{"CASE"};
-    c.insert(c.end(), swept.begin(), swept.end());
-    for (const char* n : {"RUN", "STATUS", "FINISH", "END_TIME"})
-        c.emplace_back(n);
-    c.insert(c.end(), variables.begin(), variables.end());
-    for (const auto& r : ranges) {
-        c.push_back(r + "_MIN");
-        c.push_back(r + "_MAX");
-    }
+    auto c = summary_numeric_columns();
+    const auto end_time = c.begin() + static_cast<std::ptrdiff_t>(1 + swept.size() + 1);
+    c.insert(end_time, {"STATUS", "FINISH"});
     c.emplace_back("MESSAGE");
     return c;
 }
@@ -103,22 +97,18 @@ std::string csv_line(const std::vector<std::string>& cells) {
     return out + '\n';
 }
 
-std::string long_csv(const Layout& layout, const CaseOutcome& c) {
-    std::string out, lead = std::to_string(c.index + 1);
+std::string long_csv(const CaseOutcome& c) {
+    std::string lead = std::to_string(c.index + 1);
     for (double v : c.values)
         lead += ',' + output::exact(v);
-    for (const auto& r : c.runs) {
-        const auto w = where(layout.variables, r);
-        const std::string run_lead = lead + ',' + std::to_string(r.number) + ',';
-        for (std::size_t k = 0; k < r.time.size(); ++k) {
-            out += run_lead;
-            out += output::exact(r.time[k]);
-            for (int i : w) {
-                out += ',';
-                if (i >= 0) out += output::exact(r.columns[static_cast<std::size_t>(i)][k]);
-            }
-            out += '\n';
-        }
+    lead += ',';
+    std::string out;
+    out.reserve(c.csv.size() + c.csv.size() / 8);
+    for (std::size_t at = 0; at < c.csv.size();) {
+        const std::size_t end = std::min(c.csv.find('\n', at), c.csv.size() - 1) + 1;
+        out += lead;
+        out.append(c.csv, at, end - at);
+        at = end;
     }
     return out;
 }

@@ -31,6 +31,12 @@ struct Layout {
     [[nodiscard]] std::vector<std::string> summary_columns() const;
 };
 
+// Where TIME stands in the long table, and END_TIME in the summary's numeric columns: after
+// CASE, the swept names and RUN.
+inline std::size_t time_column(const Layout& l) {
+    return 1 + l.swept.size() + 1;
+}
+
 struct SummaryRow {
     std::size_t case_number = 0;
     std::vector<double> values;
@@ -51,9 +57,10 @@ const char* status_name(CaseStatus s);
 // One CSV header line (a name holding a comma quoted, RFC 4180).
 std::string csv_line(const std::vector<std::string>& cells);
 
-// The long table's rows of a case, as CSV text; and as numbers appended row-major to `out`
+// The long table's rows of a case as CSV text: its CaseOutcome::csv (the run's own CSV rows,
+// RunnerOptions::csv) behind its CASE and values. And as numbers appended row-major to `out`
 // (long_columns().size() per row; NaN where a cell is empty). Rows appended: returned.
-std::string long_csv(const Layout& layout, const CaseOutcome& c);
+std::string long_csv(const CaseOutcome& c);
 std::size_t long_rows(const Layout& layout, const CaseOutcome& c, std::vector<double>& out);
 
 std::vector<SummaryRow> summarise(const Layout& layout, const CaseOutcome& c);

@@ -14,10 +14,9 @@ runs on threads of this process, or on a Dask cluster (client=...). The CLI's
 from __future__ import annotations
 
 import hashlib
-import math
 import os
 import threading
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
@@ -69,8 +68,9 @@ class Result:
     tables and printer plots as the CLI prints them), `csv` (the bytes of `csmp run --csv`),
     `status`, `exit_code`, `messages`, `failure`."""
 
-    def __init__(self, raw: "_csmp.Result"):
+    def __init__(self, raw: "_csmp.Result", columns: List[str]):
         self._raw = raw
+        self._columns = columns  # the CSV's PRINT columns: Model.print_variables
         self.status: str = raw.status
         self.exit_code: int = raw.exit_code
         self.runs: List[Run] = raw.runs
@@ -86,11 +86,7 @@ class Result:
     def table(self) -> Tuple[List[str], np.ndarray]:
         """The rows `csmp run --csv` writes: columns RUN, TIME, the PRINT variables of every
         run (NaN where a run does not print one), one row per print time of every run."""
-        names: List[str] = []
-        for r in self.runs:
-            for n in r.names[: r.printed]:
-                if n not in names:
-                    names.append(n)
+        names = self._columns
         blocks = []
         for r in self.runs:
             rows = r.print_row
@@ -184,7 +180,7 @@ class Model:
         if check and not self._m.ok:
             raise DeckError(self._m.messages, self._m.messages_text(False))
         raw = self._m.run(_values(set), listing, locate_finish, loop_budget)
-        result = Result(raw)
+        result = Result(raw, self._m.print_variables)
         if check and not result.ok:
             raise RunError(result)
         return result

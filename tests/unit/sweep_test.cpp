@@ -209,10 +209,11 @@ done
 $CSMP merge -o m.csv s3.csv s1.csv s2.csv
 $CSMP merge -o m.sum s2.sum s1.sum s3.sum
 cmp a.csv b.csv && cmp a.sum b.sum && cmp a.csv m.csv && cmp a.sum m.sum
-if $CSMP merge -o x.sum s1.sum s3.sum 2> gap.err; then exit 9; fi
-if $CSMP merge -o x.csv s1.csv s1.csv 2> twice.err; then exit 10; fi
+$CSMP merge -o x.sum s1.sum s3.sum 2> gap.err || echo $? >> codes
+$CSMP merge -o x.csv s1.csv s1.csv 2> twice.err || echo $? >> codes
+$CSMP merge -o x.csv s1.csv absent.csv 2> absent.err || echo $? >> codes
 )",
-                       kDeck, {"table.txt", "gap.err", "twice.err"});
+                       kDeck, {"table.txt", "gap.err", "twice.err", "absent.err", "codes"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.files["table.txt"].find("  CASE  K             X0            RUN  STATUS"),
               std::string::npos)
@@ -220,6 +221,9 @@ if $CSMP merge -o x.csv s1.csv s1.csv 2> twice.err; then exit 10; fi
     EXPECT_NE(r.files["gap.err"].find("cases 6-10 are in none of the files"), std::string::npos)
         << r.files["gap.err"];
     EXPECT_NE(r.files["twice.err"].find("repeats CASE 1"), std::string::npos);
+    EXPECT_NE(r.files["absent.err"].find("cannot read 'absent.csv'"), std::string::npos);
+    // Files that do not fit are a usage error (64); a file that cannot be read, I/O (74).
+    EXPECT_EQ(r.files["codes"], "64\n64\n74\n");
 }
 
 // A case that fails (its loop never ends for N > 0) is reported with its values; the others
@@ -257,6 +261,26 @@ STOP
     EXPECT_EQ(unknown.code, 65);
     EXPECT_NE(unknown.err.find("--set NOPE: not a PARAMETER"), std::string::npos) << unknown.err;
     EXPECT_EQ(run_cli("sweep --set N=1:2", deck).code, 64);
+}
+
+// SIGINT stops the sweep: the cases running end at their step, no other starts (each is in the
+// summary as cancelled), the files are written whole, and the exit status is 130.
+TEST(SweepCli, AnInterruptStopsTheSweepAndKeepsWhatIsDone) {
+    // 400 cases of 160,000 steps each: many seconds of work, interrupted after one.
+    auto r = run_shell(R"($CSMP sweep d.csmp --set K=0.5:2:400 --set FINTIM=20000 -j 1 -q \
+  --csv s.csv --summary m.csv & pid=$!
+sleep 1; kill -INT $pid; wait $pid; echo $? > code
+)",
+                       kDeck, {"code", "s.csv", "m.csv"});
+    EXPECT_EQ(r.files["code"], "130\n") << r.err;
+    EXPECT_NE(r.err.find(" failed, "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(" not run"), std::string::npos) << r.err;
+    const auto m = csmp::test::read_csv(r.files["m.csv"]);
+    ASSERT_GE(m.size(), 1u + 400);            // a row for every case, run or not
+    EXPECT_EQ(m[1][4], "ok");                 // case 1 ran whole (its two runs)
+    EXPECT_EQ(m.back()[4], "cancelled");      // the last never started
+    EXPECT_EQ(m.back()[3], "");               // (no run of it)
+    EXPECT_EQ(r.files["s.csv"].back(), '\n'); // whole rows only
 }
 
 TEST(SweepCli, MatHoldsTheTableAndTheSummary) {
