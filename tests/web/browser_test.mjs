@@ -22,37 +22,42 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.resolve(here, '../..');
 const web = path.join(repo, 'web');
-const { startServer } = await import(pathToFileURL(path.join(web, 'serve.mjs')).href);
-// puppeteer-core is a devDependency of web/ (npm ci --prefix web), not of the repository root.
-const puppeteerPath = createRequire(path.join(web, 'package.json')).resolve('puppeteer-core');
-const puppeteer = (await import(pathToFileURL(puppeteerPath).href)).default;
 
 const site = process.argv[2];
 if (!site) {
   console.error('usage: node tests/web/browser_test.mjs SITE_DIR   (SITE_DIR holds index.html, csmp.js, csmp.wasm)');
   process.exit(64);
 }
-if (!fs.existsSync(path.join(site, 'index.html'))) {
-  console.log(`no site in ${site} (tools/build-web makes it): skipped`);
+// Exit 77 (CTest: skipped) on a machine without the web set-up (tools/setup --web, then
+// tools/build-web): no puppeteer-core, no site, no module or no browser. Every check comes
+// before the first import of an npm package, which is therefore dynamic: a static import of a
+// missing package fails while the module is linked, before any line of it runs.
+function skip(why) {
+  console.log(`${why}: skipped`);
   process.exit(77);
 }
+// puppeteer-core is a devDependency of web/ (npm ci --prefix web), not of the repository root.
+let puppeteerPath;
+try {
+  puppeteerPath = createRequire(path.join(web, 'package.json')).resolve('puppeteer-core');
+} catch {
+  skip(`no puppeteer-core in ${path.join(web, 'node_modules')} (tools/setup --web installs it)`);
+}
+if (!fs.existsSync(path.join(site, 'index.html'))) skip(`no site in ${site} (tools/build-web makes it)`);
 const screenshots = !process.argv.includes('--no-screenshots');
 const shotDir = path.join(repo, 'docs/web');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-// Exit 77 (CTest: skipped) without the module or the browser, as tests/web/compare_with_cli.mjs.
 if (!fs.existsSync(path.join(site, 'csmp.wasm')) && !process.argv.includes('--allow-mock')) {
-  console.log(`no WebAssembly build in ${site} (tools/build-web makes it): skipped`);
-  process.exit(77);
+  skip(`no WebAssembly build in ${site} (tools/build-web makes it)`);
 }
-if (!fs.existsSync(CHROMIUM)) {
-  console.log(`no browser at ${CHROMIUM} (apt-get install chromium): skipped`);
-  process.exit(77);
-}
+if (!fs.existsSync(CHROMIUM)) skip(`no browser at ${CHROMIUM} (apt-get install chromium)`);
 const mock = fs.readFileSync(path.join(site, 'csmp.js'), 'utf8').includes('A stand-in for build-web/site/csmp.js');
 if (mock && !process.argv.includes('--allow-mock')) {
   console.error(`${site}/csmp.js is the mock module (web/build.mjs --mock): the test needs the interpreter`);
   process.exit(1);
 }
+const { startServer } = await import(pathToFileURL(path.join(web, 'serve.mjs')).href);
+const puppeteer = (await import(pathToFileURL(puppeteerPath).href)).default;
 
 const FA18 = 'examples/fa18/fig4_01.csmp';
 const FA18_PARAM = 'PR1A';            // the lateral stick force of figure 4.1

@@ -9,6 +9,17 @@ import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+// Exit 77 (CTest: skipped) without web/node_modules (tools/setup --web runs npm ci): the
+// tokenizer (web/src/csmp-language.js) imports @codemirror/language and @lezer/highlight. The
+// check comes before any import of web/src, all dynamic: a static import of a missing package
+// fails while the module is linked, before any line of it runs.
+const modules = path.join(repo, 'web/node_modules');
+for (const pkg of ['@codemirror/language', '@lezer/highlight']) {
+  if (!fs.existsSync(path.join(modules, pkg, 'package.json'))) {
+    console.log(`no ${pkg} in ${modules} (tools/setup --web installs it): skipped`);
+    process.exit(77);
+  }
+}
 const src = (f) => import(pathToFileURL(path.join(repo, 'web/src', f)).href);
 
 const { normalizePath, resolveInclude, includeClosure, columnToIndex, indexToColumn, deckTitle, sliderRange, mergeParameters } = await src('deck.js');
