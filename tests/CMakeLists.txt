@@ -18,7 +18,7 @@ foreach(src ${CSMP_UNIT_TESTS})
   add_dependencies(${name} csmp csmp_example_module)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
-foreach(t mat_writer_test output_safety_test sweep_test)
+foreach(t cli_test mat_writer_test output_safety_test sweep_test)
   target_link_libraries(${t} PRIVATE PkgConfig::MATIO)
 endforeach()
 
@@ -37,7 +37,8 @@ endif()
 
 # The browser build (tools/build-web makes CSMP_WEB_SITE): the wasm module against the CLI on
 # every deck, the page's own logic, and the page in Debian's headless Chromium. Each exits 77
-# (skipped) when there is no wasm build, no web/node_modules or no Chromium.
+# (skipped) when what it needs of the wasm build, web/node_modules and Chromium is missing, so
+# the README's set-up alone (no tools/setup --web) runs the suite with these Skipped.
 set(CSMP_WEB_SITE ${CMAKE_SOURCE_DIR}/build-web/site CACHE PATH "the built site (tools/build-web)")
 find_program(CSMP_NODE node)
 if(CSMP_NODE)
@@ -55,14 +56,25 @@ if(CSMP_NODE)
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   # Chromium wants both cores to itself; the timings it prints are then meaningful.
   set_tests_properties(web_page_in_chromium PROPERTIES RUN_SERIAL TRUE)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules)
-    add_test(NAME web_page_logic COMMAND ${CSMP_NODE}
-                                         ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
+  add_test(NAME web_page_logic COMMAND ${CSMP_NODE}
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
+  set_tests_properties(web_page_logic PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # The skips above, proved where the set-up is present too: every tests/web/*.mjs run from a
+  # copy of tests/ and web/ without node_modules, against a missing site, must exit 77.
+  find_program(CSMP_BASH bash)
+  if(CSMP_BASH)
+    add_test(NAME web_tests_skip_without_setup
+             COMMAND ${CSMP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/web/skip_without_setup.sh
+                     ${CSMP_NODE} ${CMAKE_SOURCE_DIR})
+    set_tests_properties(web_tests_skip_without_setup PROPERTIES TIMEOUT 300)
   endif()
 endif()
 
 # The Python module (python/): pytest from Debian, one CTest test per file of python/tests,
-# and the notebooks of examples/notebooks executed with nbclient (a failing cell fails).
+# and the notebooks of examples/notebooks executed with nbclient (a failing cell fails). A file
+# whose every test skips (test_dask.py without python3-distributed, test_mpi.py without mpirun)
+# is Skipped: python/tests/run_pytest.py then exits 77 where pytest says 0 (Passed) or, for a
+# module skipped whole, 5 (Failed).
 if(TARGET _csmp)
   set(CSMP_PYTEST_ENV
       PYTHONPATH=${CSMP_PYTHON_PATH} CSMP_EXE=$<TARGET_FILE:csmp>
@@ -73,9 +85,11 @@ if(TARGET _csmp)
   foreach(t ${CSMP_PYTESTS})
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME python_${name}
-             COMMAND ${CSMP_PYTHON} -m pytest -q -p no:cacheprovider ${t}
+             COMMAND ${CSMP_PYTHON} ${CMAKE_SOURCE_DIR}/python/tests/run_pytest.py -q
+                     -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${CSMP_PYTEST_ENV}" TIMEOUT 600)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${CSMP_PYTEST_ENV}" TIMEOUT 600
+                                                   SKIP_RETURN_CODE 77)
   endforeach()
   file(GLOB CSMP_NOTEBOOKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/notebooks/*.ipynb)
   foreach(nb ${CSMP_NOTEBOOKS})
