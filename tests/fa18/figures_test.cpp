@@ -4,14 +4,15 @@
 // the print table (every DELT = 0.0125 s, 0..4 s) is checked here. "seed line N" is the line of
 // the thesis OCR (models/fa18/thesis-ocr.txt) a quoted sentence is on.
 //
-// Three outcomes besides a pass:
+// Two outcomes besides a pass:
 //  * "LISTING CANNOT EXPRESS: ..." (skip): kept for decks whose printed input is exactly a
 //    hard-coded one of an older listing. Since the listing's input cards read PARAMETERs, the
 //    shipped decks carry every figure's inputs and this skip does not fire; anything else fails.
 //    FA18_FIGURE_DECKS=DIR runs the tests on other decks.
-//  * "MODEL DISAGREES: ..." (skip): the model, given the figure's inputs, contradicts the thesis.
-//    The assertion is kept; FA18_RUN_DISAGREEING=1 runs it (and it fails).
 //  * A failure: the model or a deck broke something the thesis states.
+// Where the model, given a figure's inputs, contradicts the thesis (two sentences of Fig. 4.1),
+// the test asserts what csmp gives and the reason for the difference, with the numbers
+// (examples/fa18/README.md, "The two disagreements"): it fails if either changes.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -164,11 +165,6 @@ const Signal kRollRampFig12 = [](double t) { return 1.0 * ramp(t, 0) - 3.0 * ram
             GTEST_SKIP() << "LISTING CANNOT EXPRESS: " << what << " (" << (r).err.substr(0, 120)   \
                          << ")";                                                                   \
         ASSERT_EQ((r).code, 0) << (r).err;                                                         \
-    } while (0)
-
-#define MODEL_DISAGREES(why)                                                                       \
-    do {                                                                                           \
-        if (!std::getenv("FA18_RUN_DISAGREEING")) GTEST_SKIP() << "MODEL DISAGREES: " << why;      \
     } while (0)
 
 // A pair's differential deflection: half the difference of its two sides, signed so that it is
@@ -424,21 +420,81 @@ TEST(Fig4_01, RightStickMovesRightStabilatorUpLeftDownAndReversesAt2s) {
         "LSTDEF");
 }
 
+// Fig. 4.1's flight condition (20,000 ft, M 0.6: PS 972.5, QC 267.9 lb/ft2, RI = QC/PS) and the
+// stick gain the listing's roll path applies there, evaluated by hand from the FUNCTIONs of
+// models/fa18/fa18.csmp (independently of csmp's native schedules):
+//   F4  = LIMIT(F4T5, 0.3, 0.36 - 0.0012*QC)            = 0.03852 (PS > 500: F4T5 = 0.00275)
+//   F7  = 0.05*LIMIT(25, 125, QC) + 3.75                = 10      (QC <= 325)
+//   F13 = C + D*(B + D*A), D = RI, PS > 800:             = 0.15332
+//         A = 0.00122*PS - 0.637, B = 0.192 - 5.42E-4*PS, C = 0.152 + 5.34E-5*PS
+//         (inside its LIMIT(0.13, (445+828)*2.39E-4))
+// RV2A = PR9*((F4+F13)*F7) - RG7, PR9 = the stick past the 2 lb breakout (PRBO) once the
+// unity-gain pre-filter and notches have settled: 4 lb for the 6 lb stick.
+struct StickGain {
+    double f4, f7, f13;
+    [[nodiscard]] double k() const { return (f4 + f13) * f7; }
+};
+StickGain stick_gain(double ps, double qc) {
+    const auto limit = [](double lo, double hi, double x) { return std::min(std::max(x, lo), hi); };
+    const double ri = qc / ps;
+    const double p = limit(200.0, 2116.0, ps);
+    const double a = p <= 800.0 ? 0.0004 + p * 3.59e-4 : 0.00122 * p - 0.637;
+    const double b = p <= 800.0 ? -0.1745 - p * 8.4e-5 : 0.192 - p * 5.42e-4;
+    const double c = 0.152 + p * 5.34e-5;
+    const double d = limit(0.0, 2.8, ri);
+    const double f13 = limit(0.13, (445.0 + limit(242.0, 828.0, p)) * 2.39e-4, c + d * (b + d * a));
+    const double f4t2 = limit(200.0, 1000.0, ps);
+    const double f4t5 = f4t2 <= 500.0 ? 0.2 - 0.0003 * f4t2 : 0.1 - 0.0001 * f4t2;
+    const double f4 = limit(f4t5, 0.3, 0.36 - 0.0012 * qc);
+    const double f7 =
+        qc <= 325.0
+            ? 0.05 * limit(25.0, 125.0, qc) + 3.75
+            : limit(-325.0, 325.0, qc - 325.0) * limit(-386.0, 0.0, ps - 628.0) * 2.71e-5 + 10.0;
+    return {f4, f7, f13};
+}
+constexpr double kStickPastBreakout = 6.0 - 2.0; // lb: Fig. 4.1's stick less PRBO
+// The surface path quantises the command in steps of RATE80 = 0.0125 deg (RST3=QNTZR(RATE80,..)).
+constexpr double kQuantum = 0.0125;
+// Pins of csmp's own numbers: the fixed-step RKSFX run is deterministic, so 0.002 deg (about
+// 0.1 % of the values) is far above rounding differences between builds, and below what a
+// change of a gain, a limit or the breakout by one percent does to them.
+constexpr double kPinTol = 0.002;
+
 // "For the given flight conditions and pilot input, the stabilator response is very close to
-// maximum." (seed line 316). Read literally: the differential stabilator comes close to its
-// authority ST2R (10 deg: DS4=LIMIT(-ST2R,ST2R,DS3)).
-TEST(Fig4_01, StabilatorResponseIsVeryCloseToMaximum) {
+// maximum." (seed line 316). Read literally (the differential stabilator near its authority
+// ST2R = 10 deg, DS4=LIMIT(-ST2R,ST2R,DS3)) csmp DISAGREES: the peak is 1.684 deg, 17 % of it.
+// Why: the +/-6 lb stick reaches RV2 = 4 lb * (F4+F13)*F7 = 4 * 1.918 = 7.67 through the
+// reconstructed stick path (2 lb breakout), and RV7 = 0.20 (F6's ceiling) makes DS3 = RV2*RV7 =
+// 1.535 deg, 1.5375 after the quantiser; the peak is that level plus the zeta = 0.7 actuator's
+// overshoot of the 3.075 deg swing at the reversal (2.26 s). The reconstructed breakout does not
+// explain it: without it, 6 lb * 1.918 * 0.2 = 2.3 deg, still under a quarter of the authority.
+// Read as the gain (RV7 at its maximum), the sentence holds: the next test.
+TEST(Fig4_01, StabilatorResponseIsFarBelowMaximumInThisModel) {
     const DeckRun& r = run(1);
     REQUIRE_INPUT(r, "PR1", kStick6, kListingPR1, "Fig. 4.1's +/-6 lb stick");
+    const StickGain g = stick_gain(972.5, 267.9);
+    EXPECT_NEAR(g.f4, 0.03852, 1e-9);
+    EXPECT_NEAR(g.f7, 10.0, 1e-12);
+    EXPECT_NEAR(g.f13, 0.15332, 1e-5);
+    // The gain chain, csmp against the hand evaluation (1e-6: the same formulas in double
+    // precision, and the CSV carries 16 digits; what is left is the stick filters' transient,
+    // below 1e-7 by 2 s).
+    const double rv2 = r.at("RV2", 2.0), rv7 = r.at("RV7", 2.0);
+    EXPECT_NEAR(rv2, kStickPastBreakout * g.k(), 1e-6);
+    EXPECT_NEAR(rv7, 0.2, 1e-9);
+    // The settled deflection at 2 s is RV2*RV7 to within half a quantum.
+    const double settled = value_at(r, kDiffStab, 2.0);
+    EXPECT_NEAR(settled, rv2 * rv7, 0.5 * kQuantum + 1e-9);
+    // The peak: the settled level plus at most the actuator's overshoot of the whole swing.
     const double p = peak(r, kDiffStab, 0, 4.0);
+    EXPECT_GT(p, settled);
+    EXPECT_LE(p, settled + kOvershoot * 2.0 * settled);
+    EXPECT_NEAR(p, 1.684, kPinTol);
+    // The disagreement itself: nowhere near the 10 deg authority.
     const double authority = r.at("ST2R", 1.0);
-    MODEL_DISAGREES("peak differential stabilator "
-                    << p << " deg against an authority of " << authority << " deg ("
-                    << 100.0 * p / authority
-                    << " %); the +/-6 lb stick "
-                       "reaches RV2 = 7.7 through the reconstructed stick path (4 lb past the 2 lb "
-                       "breakout x (F4+F13)*F7 = 1.92), times RV7 = 0.20");
-    EXPECT_GE(p, 0.8 * authority);
+    EXPECT_EQ(authority, 10.0);
+    EXPECT_LT(p, 0.2 * authority) << "the thesis' 'very close to maximum' would now hold: update "
+                                     "examples/fa18/README.md";
 }
 
 // The same sentence read as the gain: "The pertinent gain schedule functions are Functions 6 and
@@ -468,18 +524,36 @@ TEST(Fig4_01, ResponseDecreasesAtHigherDynamicPressureAtConstantMach) {
 }
 
 // The same sentence at constant altitude: q rises with Mach (20,000 ft, M 0.6 -> M 0.9, qc 267.9
-// -> 672.3 lb/ft2).
-TEST(Fig4_01, ResponseDecreasesAtHigherDynamicPressureAtConstantAltitude) {
+// -> 672.3 lb/ft2). csmp DISAGREES: the first-half peak differential stabilator grows, 1.611 ->
+// 1.993 deg. Why: RV7 stays at F6's ceiling 0.2 at both Mach numbers, and the stick gain
+// (F4+F13)*F7 rises from 1.918 to 2.376 (+24 %): F13 reads RI = qc/ps, which grows with Mach
+// (0.275 -> 0.691), and rises 0.153 -> 0.235, more than F4 (which reads qc) falls, 0.0385 ->
+// its floor 0.00275; F7 is 10 at both. The thesis' sentence holds at constant Mach (the test
+// above), where RI is fixed and only the qc-scheduled gains move.
+TEST(Fig4_01, ResponseGrowsWithMachAtConstantAltitudeInThisModel) {
     const DeckRun& a = run(1);
     const DeckRun& b = run(1, k20kM09);
     REQUIRE_INPUT(a, "PR1", kStick6, kListingPR1, "Fig. 4.1's +/-6 lb stick");
     ASSERT_EQ(b.code, 0) << b.err;
+    const StickGain low = stick_gain(972.5, 267.9), high = stick_gain(972.5, 672.3);
+    EXPECT_GT(high.f13 - low.f13, low.f4 - high.f4); // F13's rise outweighs F4's fall
+    EXPECT_NEAR(high.f4, 0.00275, 1e-9);             // F4 at its floor F4T5
+    EXPECT_NEAR(high.f7, 10.0, 1e-12);
+    EXPECT_NEAR(high.k() / low.k(), 2.376 / 1.918, 1e-3);
+    // csmp's chain at both Mach numbers (1e-6 as above).
+    EXPECT_NEAR(a.at("RV7", 2.0), 0.2, 1e-9);
+    EXPECT_NEAR(b.at("RV7", 2.0), 0.2, 1e-9);
+    EXPECT_NEAR(a.at("RV2", 2.0), kStickPastBreakout * low.k(), 1e-6);
+    EXPECT_NEAR(b.at("RV2", 2.0), kStickPastBreakout * high.k(), 1e-6);
+    // The response follows the gain: the settled levels are RV2*RV7 to half a quantum, and the
+    // first-half peaks are csmp's pinned numbers.
+    EXPECT_NEAR(value_at(b, kDiffStab, 2.0), kStickPastBreakout * high.k() * 0.2,
+                0.5 * kQuantum + 1e-9);
     const double low_q = peak(a, kDiffStab, 0, 2.0), high_q = peak(b, kDiffStab, 0, 2.0);
-    MODEL_DISAGREES("at 20,000 ft the peak differential stabilator grows from "
-                    << low_q << " deg (M 0.6, qc 267.9) to " << high_q
-                    << " deg (M 0.9, qc 672.3): F13's "
-                       "lateral command gain rises with Mach faster than F6 falls (RV7 stays 0.2)");
-    EXPECT_LT(high_q, low_q);
+    EXPECT_NEAR(low_q, 1.611, kPinTol);
+    EXPECT_NEAR(high_q, 1.993, kPinTol);
+    EXPECT_GT(high_q, low_q) << "the thesis' 'decreased at higher dynamic pressures' would now "
+                                "hold at constant altitude: update examples/fa18/README.md";
 }
 
 // ---------------------------------------------------------------------------------------------
