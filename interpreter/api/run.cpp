@@ -6,10 +6,9 @@
 #include "io/files.hpp"
 #include "output/csv_writer.hpp"
 #include "output/gnuplot_writer.hpp"
+#include "output/listing.hpp"
 #include "output/mat_writer.hpp"
 #include "output/number_format.hpp"
-#include "output/print_table.hpp"
-#include "output/printer_plot.hpp"
 #include "output/progress.hpp"
 #include "pipeline/pipeline.hpp"
 #include "run/simulation.hpp"
@@ -213,14 +212,13 @@ Result Model::run(const RunOptions& o) const {
     }
 
     std::vector<std::unique_ptr<output::Writer>> owned;
-    // The plots end a run before the print table's closing line, as CSMP III printed them.
+    // The print table and the printer plots, in CSMP III's order (output/listing.hpp).
     if (o.listing_stream || o.listing_text) {
         const output::ListingStream to = o.listing_stream ? output::ListingStream(o.listing_stream)
                                                           : output::ListingStream(&r.listing);
-        owned.push_back(std::make_unique<output::PrinterPlots>(to));
-        auto table = std::make_unique<output::PrintTable>(to.same_target());
-        table->label_runs(runs->size() > 1);
-        owned.push_back(std::move(table));
+        auto listing = std::make_unique<output::Listing>(to);
+        listing->label_runs(runs->size() > 1);
+        owned.push_back(std::move(listing));
     }
     std::vector<std::vector<std::string>> lists;
     for (const auto& rc : *runs)
