@@ -97,5 +97,10 @@ std::string dropped_line(const Sink& sink);
 // UTF-8 sequence) is written as \xHH. `col` (1-based, optional) is moved to the same
 // character in the result.
 std::string printable(const std::string& text, int* col = nullptr);
+// A message's text safe to print: as printable(), but a well-formed UTF-8 character is kept
+// (messages are UTF-8: "docs/language.md §12"); a malformed sequence, a control character
+// (C0, DEL, C1) or a bidirectional control is written as \xHH per byte. A card keeps
+// printable()'s escapes, whose caret column counts bytes.
+std::string printable_message(const std::string& text);
 
 } // namespace csmp::diag
