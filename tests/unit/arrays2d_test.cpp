@@ -60,8 +60,14 @@ TEST(Arrays2D, ConstantSubscriptsAreSortedAsVariables) {
                          "      A( 1 , 2 ) = 1.0 + TIME\n",
                          "Y, A(1,2), A(2,2)"));
     EXPECT_EQ(r.diagnostics, "");
+    // By hand: A(1,2) = 1 + t, A(2,2) = 2 A(1,2) = 2 (1 + t), Y = A(1,2) + A(2,2) = 3 (1 + t).
+    // Each is one or two roundings from the printed value, so DOUBLE_EQ (4 ulps) is the check.
+    EXPECT_EQ(r.names, (std::vector<std::string>{"Y", "A(1,2)", "A(2,2)"}));
+    ASSERT_EQ(r.rows.size(), 5u); // FINTIM 1, PRDEL 0.25: TIME 0, 0.25, ..., 1
     for (const auto& row : r.rows) {
+        ASSERT_EQ(row.values.size(), 3u);
         EXPECT_DOUBLE_EQ(row.values[0], 3.0 * (1.0 + row.time)) << row.time;
+        EXPECT_DOUBLE_EQ(row.values[1], 1.0 + row.time) << row.time;
         EXPECT_DOUBLE_EQ(row.values[2], 2.0 * (1.0 + row.time)) << row.time;
     }
 }

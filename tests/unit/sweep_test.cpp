@@ -266,12 +266,19 @@ STOP
 // SIGINT stops the sweep: the cases running end at their step, no other starts (each is in the
 // summary as cancelled), the files are written whole, and the exit status is 130.
 TEST(SweepCli, AnInterruptStopsTheSweepAndKeepsWhatIsDone) {
-    // 400 cases of 160,000 steps each: many seconds of work, interrupted after one.
-    auto r = run_shell(R"($CSMP sweep d.csmp --set K=0.5:2:400 --set FINTIM=20000 -j 1 -q \
-  --csv s.csv --summary m.csv & pid=$!
-sleep 1; kill -INT $pid; wait $pid; echo $? > code
+    // 400 cases of 160,000 steps each: many seconds of work, interrupted once case 1 is done.
+    // A case is handed to the files before its lines of the table are printed, so a table line
+    // of CASE 1 on stdout (line-buffered by stdbuf, not the block buffering of a file) is the
+    // event to wait for: polled for up to 60 s, however slow the machine, never a fixed sleep.
+    auto r = run_shell(R"(stdbuf -oL $CSMP sweep d.csmp --set K=0.5:2:400 --set FINTIM=20000 -j 1 \
+  --csv s.csv --summary m.csv > table & pid=$!
+for i in $(seq 600); do grep -q '^ *1  ' table && break; sleep 0.1; done
+grep -q '^ *1  ' table && echo yes > case1_done
+kill -INT $pid; wait $pid; echo $? > code
 )",
-                       kDeck, {"code", "s.csv", "m.csv"});
+                       kDeck, {"code", "s.csv", "m.csv", "case1_done", "table"});
+    ASSERT_EQ(r.files["case1_done"], "yes\n") << "case 1 not done within 60 s; table:\n"
+                                              << r.files["table"] << r.err;
     EXPECT_EQ(r.files["code"], "130\n") << r.err;
     EXPECT_NE(r.err.find(" failed, "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(" not run"), std::string::npos) << r.err;

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace {
@@ -175,13 +174,12 @@ TEST(Trace, AnUnknownVariableOrAFailedTranslationIsAnError) {
 TEST(Trace, StopsALongRunAsSoonAsItIsFull) {
     auto t = translate("      X = INTGRL(0.0, 1.0)\nTIMER FINTIM=1.0E6, DELT=0.001, PRDEL=1.0E5\n"
                        "METHOD RKSFX\nPRINT X\nEND\n");
-    const auto start = std::chrono::steady_clock::now();
+    // The whole run would be 4e9 passes (1e9 steps of four RK4 passes): that this returns at all,
+    // with the 20 passes asked for and the cut flag, is the proof that it stopped early.
     const Trace tr = trace_run(*t);
-    const auto took = std::chrono::steady_clock::now() - start;
     ASSERT_TRUE(tr.ok) << tr.error;
     EXPECT_EQ(tr.passes.size(), 20u);
     EXPECT_TRUE(tr.cut);
-    EXPECT_LT(took, std::chrono::seconds(1)); // the whole run would be 4e9 passes
 }
 
 // RKS is Merson's five-stage rule: stages 2 to 5, then the accepted pass.
