@@ -5,7 +5,8 @@
  *   - CV_BDF, Newton iteration, dense SUNMatrix + dense SUNLinearSolver, no user Jacobian
  *     (CVODE's difference-quotient Jacobian; its RHS calls are nfeLS);
  *   - tolerances through CVodeWFtolerances with csmp's per-state error weight
- *         w_i = 1 / (RELERR_i * |y_i| + ABSERR_i);
+ *         w_i = 1 / (s * (RELERR_i * |y_i| + ABSERR_i)),
+ *     s = 1 unless --bound-scale S gives csmp's kCvodeBoundScale (bench/stiff/run does);
  *   - output times FINTIM/NOUT*k, CVodeSetMaxStep(FINTIM/NOUT) (csmp's DELMAX default = PRDEL),
  *     CV_ONE_STEP with CVodeSetStopTime(next output time) set before every call, as csmp does;
  *     no CVodeSetMinStep / CVodeSetInitStep unless asked for (csmp passes DELMIN / DELT only
@@ -72,6 +73,9 @@ typedef struct {
     double hmax; /* < 0: FINTIM/NOUT; 0: none */
     double h0;   /* 0: CVODE's estimate */
     double hmin; /* 0: none */
+    /* s of csmp's bound s*(RELERR_i*|y_i| + ABSERR_i) (kCvodeBoundScale of
+     * interpreter/run/cvode_run.cpp; --bound-scale); 0 (left out of an initialiser) means 1 */
+    double bound_scale;
 } Setup;
 
 typedef struct {
@@ -82,13 +86,14 @@ typedef struct {
     double solve_s, setup_s;
 } Result;
 
-/* csmp's error weight: 1 / (RELERR_i * |y_i| + ABSERR_i). */
+/* csmp's error weight: 1 / (s * (RELERR_i * |y_i| + ABSERR_i)). */
 static int error_weight(N_Vector yv, N_Vector wv, void* user_data) {
     const Setup* s = (const Setup*)user_data;
     const real_t* y = N_VGetArrayPointer(yv);
     real_t* w = N_VGetArrayPointer(wv);
+    const double scale = s->bound_scale > 0 ? s->bound_scale : 1.0;
     for (int i = 0; i < s->neq; ++i) {
-        const double d = s->rtol[i] * fabs((double)y[i]) + s->atol[i];
+        const double d = scale * (s->rtol[i] * fabs((double)y[i]) + s->atol[i]);
         if (!(d > 0)) return -1;
         w[i] = (real_t)(1.0 / d);
     }
@@ -238,6 +243,8 @@ static int common_option(int argc, char** argv, int* i, Setup* s, int* reps, int
         s->h0 = number(argv[++*i], a);
     } else if (!strcmp(a, "--hmin") && more) {
         s->hmin = number(argv[++*i], a);
+    } else if (!strcmp(a, "--bound-scale") && more) {
+        s->bound_scale = number(argv[++*i], a);
     } else if (!strcmp(a, "--ref-self")) {
         *ref_self = 1;
     } else if (strspn(a, "0123456789") == strlen(a) && *a) {

@@ -63,8 +63,8 @@ static int rhs(real_t t, N_Vector yv, N_Vector ydot, void* user_data) {
 
 /* y(0) = (1, 0, 0); steps from FINTIM/NOUT, no DELMIN, CVODE's first step. */
 static Setup preset_setup(double rtol, double a1, double a2, double a3, double tend, int nout) {
-    const Setup s = {NEQ, rhs, NULL, {1.0, 0.0, 0.0}, {rtol, rtol, rtol}, {a1, a2, a3}, tend, nout,
-                     -1,  0,   0};
+    const Setup s = {
+        NEQ, rhs, NULL, {1.0, 0.0, 0.0}, {rtol, rtol, rtol}, {a1, a2, a3}, tend, nout, -1, 0, 0, 1};
     return s;
 }
 
@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
             s.atol[i] = 1e-17;
         }
         s.atol[1] = 1e-24; /* y2 stays below 4e-5 */
+        s.bound_scale = 1; /* the reference is the tolerances as written */
         const Result rs = solve(&s);
         for (int i = 0; i < NEQ; ++i)
             selfref[i] = rs.y[i];

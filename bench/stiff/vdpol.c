@@ -63,8 +63,10 @@ int main(int argc, char** argv) {
         const char* name;
         Setup s;
     } presets[] = {
-        {"deck", {NEQ, rhs, &mu, {2.0, 0.0}, {1e-10, 1e-10}, {1e-10, 1e-13}, 2000.0, 20, -1, 0, 0}},
-        {"brief", {NEQ, rhs, &mu, {2.0, 0.0}, {1e-8, 1e-8}, {1e-10, 1e-10}, 2000.0, 100, -1, 0, 0}},
+        {"deck",
+         {NEQ, rhs, &mu, {2.0, 0.0}, {1e-10, 1e-10}, {1e-10, 1e-13}, 2000.0, 20, -1, 0, 0, 1}},
+        {"brief",
+         {NEQ, rhs, &mu, {2.0, 0.0}, {1e-8, 1e-8}, {1e-10, 1e-10}, 2000.0, 100, -1, 0, 0, 1}},
     };
     Setup o = presets[0].s;
     const char* preset = presets[0].name;
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
             s.rtol[i] = 1e-12;
             s.atol[i] = i ? 1e-15 : 1e-12;
         }
+        s.bound_scale = 1; /* the reference is the tolerances as written */
         const Result rs = solve(&s);
         selfrel = 0;
         printf("  error vs CVODE itself at RELERR 1e-12, ABSERR 1e-12, 1e-15, same start:\n");

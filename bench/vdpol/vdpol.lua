@@ -1,6 +1,7 @@
 -- Van der Pol, mu = 1, classical RK4 with h = 0.001 to TIME 20: the loop of
 -- bench/vdpol/vdpol.csmp written by hand in Lua (run by lua5.4 and luajit from bench/run).
--- Prints the milliseconds of the loop and the final X, V (which match csmp's to rounding).
+-- Prints the milliseconds of the loop and the final X, V to 17 digits: bench/run checks them
+-- against csmp's (within 1e-12 relative: the sums are ordered differently, see there).
 local mu, x, v, h = 1.0, 2.0, 0.0, 0.001
 local function f(x, v) return v, mu * (1.0 - x * x) * v - x end
 local t0 = os.clock()
@@ -17,4 +18,4 @@ for n = 1, steps do
   end
 end
 local t1 = os.clock()
-print(string.format("%.3f %.10g %.10g", (t1 - t0) * 1000.0, x, v))
+print(string.format("%.3f %.17g %.17g", (t1 - t0) * 1000.0, x, v))
