@@ -470,6 +470,58 @@ class CardParser {
     diag::Sink& sink_;
 };
 
+// A control or data card (TIMER, METHOD, PRINT, PARAMETER, a segment card, ...) among the
+// statements of a PROCEDURE: its keyword, or nullptr for a FORTRAN statement. Not an
+// assignment to a name spelled as a keyword (`PRINT = 1.0`, `TITLE(2) = X`), and not END,
+// STOP or COMMON, which are FORTRAN statements too (the FORTRAN reader says what they do).
+const Keyword* control_card_in_procedure(const std::string& t) {
+    const std::string word = first_word(t);
+    const std::size_t next = skip_blanks(t, skip_blanks(t, 0) + word.size());
+    if (next < t.size() && (t[next] == '=' || t[next] == ',' || t[next] == '(')) return nullptr;
+    if (word == "END" || word == "STOP" || word == "COMMON") return nullptr;
+    const Keyword* k = find_keyword(word);
+    if (!k || k->kind == CardKind::Endpro || k->kind == CardKind::Endmac) return nullptr;
+    return k;
+}
+
+// "line 12", or "plant.csmp line 12" when the card is in another file than `from`.
+std::string line_text(const diag::Sink& sink, const cards::Statement& st,
+                      const diag::Sink::Origin& from) {
+    const int line = st.pieces.empty() ? 0 : st.pieces.front().line;
+    const auto o = sink.origin(line);
+    return (o.file == from.file ? "" : o.file + " ") + "line " + std::to_string(o.line);
+}
+
+// The error for control card `k` at statement `at`, inside the procedural block opened by
+// statement `open`: where the block begins and where it ends (its ENDPRO, or the ENDMAC of
+// a MACRO's bare PROCEDURAL card; the first of them after `at`, as parse_cards ends the
+// block), or that nothing ends it.
+void report_control_card_in_procedure(const cards::Deck& deck, diag::Sink& sink, std::size_t at,
+                                      std::size_t open, bool bare, const Keyword& k) {
+    const auto& st = deck.statements[at];
+    const auto here = sink.origin(st.pieces.empty() ? 0 : st.pieces.front().line);
+    const std::string block =
+        first_word(deck.statements[open].text) == "PROCEDURAL" ? "PROCEDURAL block" : "PROCEDURE";
+    // Outside the block; a MACRO's bare PROCEDURAL block ends the MACRO too, so outside that.
+    const std::string outside =
+        bare ? "outside the MACRO" : "before the " + block + " or after its end";
+    std::string m = std::string(k.name) + " cannot stand inside a " + block +
+                    ": a control or data card belongs " + outside + "; this " + block +
+                    " begins at " + line_text(sink, deck.statements[open], here);
+    std::size_t end = at + 1;
+    for (; end < deck.statements.size(); ++end) {
+        const std::string w = first_word(deck.statements[end].text);
+        if (w == "ENDPRO" || w == "ENDPROCEDURE" || w == "ENDMAC") break;
+    }
+    if (end < deck.statements.size()) {
+        m += " and ends at " + first_word(deck.statements[end].text) + " on " +
+             line_text(sink, deck.statements[end], here);
+    } else {
+        m += bare ? " and has no ENDMAC" : " and has no ENDPRO";
+    }
+    deck.report(sink, diag::Severity::Error, st, skip_blanks(st.text, 0), std::move(m));
+}
+
 } // namespace
 
 std::vector<ast::Card> parse_cards(const cards::Deck& deck, diag::Sink& sink) {
@@ -479,6 +531,8 @@ std::vector<ast::Card> parse_cards(const cards::Deck& deck, diag::Sink& sink) {
     // procedural FORTRAN: the model builder reads them with the FORTRAN reader.
     // A NOSORT section is procedural up to SORT, a segment card or END.
     bool procedural = false, nosort = false, terminal = false, terminal_procedural = false;
+    std::size_t procedure_at = 0; // the PROCEDURE (or PROCEDURAL) card of the open block
+    bool bare_procedural = false; // it is a MACRO's bare PROCEDURAL card (ends at ENDMAC)
     for (std::size_t i = 0; i < deck.statements.size(); ++i) {
         if (nosort) {
             const std::string word = first_word(deck.statements[i].text);
@@ -516,6 +570,11 @@ std::vector<ast::Card> parse_cards(const cards::Deck& deck, diag::Sink& sink) {
             } else if (word == "ENDMAC") {
                 card.kind = CardKind::Endmac;
                 procedural = false;
+            } else if (const Keyword* k = control_card_in_procedure(deck.statements[i].text)) {
+                // Reported here, where the deck says where the block ends; the card is left
+                // out (the FORTRAN reader would call it an unknown statement).
+                report_control_card_in_procedure(deck, sink, i, procedure_at, bare_procedural, *k);
+                continue;
             } else {
                 card.kind = CardKind::Fortran;
             }
@@ -535,6 +594,8 @@ std::vector<ast::Card> parse_cards(const cards::Deck& deck, diag::Sink& sink) {
         }
         if (auto card = parser.parse(i)) {
             procedural = card->kind == CardKind::Procedure || card->kind == CardKind::Procedural;
+            if (procedural) procedure_at = i;
+            bare_procedural = card->kind == CardKind::Procedural;
             nosort = card->kind == CardKind::Nosort;
             if (card->kind == CardKind::Terminal) {
                 terminal = true;
