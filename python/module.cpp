@@ -300,7 +300,7 @@ PYBIND11_MODULE(_csmp, m) {
         .def_readonly("failure", &csmp::Result::failure, "the runtime failure, or None")
         .def_readonly("listing", &csmp::Result::listing,
                       "the print tables, printer plots, WRITE and DEBUG output")
-        .def_readonly("csv", &csmp::Result::csv, "the bytes `csmp run --csv` writes");
+        .def_readonly("csv", &csmp::Result::csv, "the text (a str) `csmp run --csv` writes");
 
     py::class_<csmp::Model>(m, "Model", "A translated deck (immutable; thread-safe).")
         .def_property_readonly("ok", &csmp::Model::ok)

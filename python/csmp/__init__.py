@@ -13,6 +13,7 @@ runs on threads of this process, or on a Dask cluster (client=...). The CLI's
 """
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
 import threading
@@ -26,7 +27,7 @@ from ._csmp import DataValue, Message, RangeValue, Run  # noqa: F401  (re-export
 __version__ = _csmp.__version__
 
 __all__ = [
-    "DeckError", "RunError", "Model", "Result", "load", "translate", "sweep", "plan",
+    "DeckError", "DeckFileNotFoundError", "RunError", "Model", "Result", "load", "translate", "sweep", "plan",
     "Message", "DataValue", "RangeValue", "Run", "load_native_module",
 ]
 
@@ -51,6 +52,20 @@ class DeckError(Exception):
         self.card = first.card if first else ""
 
 
+class DeckFileNotFoundError(DeckError, FileNotFoundError):
+    """csmp.load of a file that is not there: a DeckError (with csmp's message) that is also
+    the FileNotFoundError open() raises (`errno` ENOENT, `filename` the path)."""
+
+    def __init__(self, messages: List[Message], text: str, path: str):
+        super().__init__(messages, text)
+        self.errno = errno.ENOENT
+        self.strerror = os.strerror(errno.ENOENT)
+        self.filename = path
+
+    def __str__(self) -> str:  # csmp's message, as DeckError's (not OSError's "[Errno 2] ...")
+        return str(self.args[0]) if self.args else ""
+
+
 class RunError(Exception):
     """A run that failed at run time (a runaway loop, a bad subscript, a bad override).
     `result` holds the output so far; `message` the failure (csmp.Message)."""
@@ -65,7 +80,8 @@ class RunError(Exception):
 
 class Result:
     """What Model.run gives: `runs` (csmp.Run, with NumPy arrays), `listing` (the print
-    tables and printer plots as the CLI prints them), `csv` (the bytes of `csmp run --csv`),
+    tables and printer plots as the CLI prints them), `csv` (the text `csmp run --csv` writes,
+    a str),
     `status`, `exit_code`, `messages`, `failure`."""
 
     def __init__(self, raw: "_csmp.Result", columns: List[str]):
@@ -245,10 +261,19 @@ def load(path: Union[str, os.PathLike], *, set: Optional[Mapping[str, float]] = 
     set: overrides for every run (`--set`); fortran: the deck's own FUNCTIONs even under
     *CSMP NATIVE; compile: run as native code (`--compile`); max_steps, loop_budget: the
     limits. Raises DeckError when the deck has errors (`check=False`: returns the model, whose
-    `ok` is False)."""
+    `ok` is False), and DeckFileNotFoundError (a DeckError and a FileNotFoundError) when
+    there is no file at `path`, whatever `check` says."""
     spec = dict(kind="load", path=os.fspath(path),
                 **_options(fortran, set, compile, compile_cache, max_steps, loop_budget))
-    return _make(spec, check)
+    m = _make(spec, check=False)
+    if not m.ok:
+        # Asked only after csmp could not translate it: a missing file is told from a deck
+        # with errors by the file system, not by the message's words.
+        if not os.path.exists(spec["path"]):
+            raise DeckFileNotFoundError(m.messages, m.messages_text(False), spec["path"])
+        if check:
+            raise DeckError(m.messages, m.messages_text(False))
+    return m
 
 
 def translate(text: str, file: str = "deck.csmp", *, files: Optional[Mapping[str, str]] = None,
