@@ -83,6 +83,9 @@ const std::array kTable = {
     memory("GAUSS", 3, b::gauss_block, "Y=GAUSS(P1,P2,P3): normal noise, seed P1, mean P2, s.d. P3", kTime),
     implicit_loop("IMPL", "Y=IMPL(IC,ERRB,FOFY): the statements from here to FOFY iterated until "
                           "|FOFY-Y| <= ERRB*max(|Y|,1)"),
+    // csmp's extension: the same loop solved by the secant method (docs/language.md 3.6)
+    implicit_loop("IMPLSC", "Y=IMPLSC(IC,ERRB,FOFY): IMPL, each next Y by the secant method on "
+                            "FOFY-Y=0 (converges also where |dFOFY/dY| >= 1)"),
     // CSMP function generators (§6.2)
     table("AFGEN", b::afgen, "Y=AFGEN(TABLE,X): linear interpolation in a FUNCTION table"),
     table("NLFGEN", b::nlfgen, "Y=NLFGEN(TABLE,X): quadratic interpolation in a FUNCTION table"),

@@ -98,10 +98,11 @@ struct Setting : Tagged {
     double value = 0.0;
 };
 
-// `VAR=limit` on a FINISH card; the limit is a number or another variable.
+// `VAR=limit` on a FINISH card; the limit is a number or another variable. Without a limit, a
+// bare word (only LOCATE is one: sema says so).
 struct FinishItem : Tagged {
     Name variable;
-    x3::variant<Number, Name> limit;
+    boost::optional<x3::variant<Number, Name>> limit;
 };
 
 // `FUNCTION NAME = x1,y1, x2,y2, ...` (pairs may be parenthesised).

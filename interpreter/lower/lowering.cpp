@@ -866,6 +866,12 @@ class Lowerer {
         loop.errb = fresh("IMPL " + g.y + " ERRB");
         loop.counter = fresh("IMPL " + g.y + " iterations");
         loop.guess = fresh("IMPL " + g.y + " guess");
+        // Y#ITER: csmp trace --vars Y#ITER shows it (a name no deck can write, not dumped)
+        loop.iterations = fresh(g.y + "#ITER");
+        loop.before_y = fresh("IMPL " + g.y + " previous iterate");
+        loop.before_gap = fresh("IMPL " + g.y + " previous residual");
+        loop.secant = g.secant;
+        loop.fofy_name = g.fofy;
         loop.statement = origin;
         sl.into(*g.errb, loop.errb);
         const Slot ic = sl.expr(*g.ic);

@@ -97,8 +97,13 @@ struct TableSite {
 struct ImplicitLoopInfo {
     Slot y = 0, fofy = 0, errb = 0, counter = 0;
     Slot guess = 0; // the last accepted solution: the next first guess (memory, D2)
+    // The iterations the loop took in its last pass (for csmp trace); and, for the secant
+    // method, the previous iterate and its residual FOFY - Y in this pass.
+    Slot iterations = 0, before_y = 0, before_gap = 0;
+    bool secant = false; // IMPLSC: the secant method instead of plain substitution
     std::uint32_t start = 0;
     std::uint32_t statement = 0;
+    std::string fofy_name; // for the message when the loop does not converge
 };
 
 // At most this many iterations of an IMPL loop (EXCEEDED MAXIMUM ITERATIONS ON IMPLICIT LOOP).

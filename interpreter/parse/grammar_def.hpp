@@ -114,7 +114,7 @@ x3::rule<signed_class, ast::Signed> const signed_operand = "operand";
 x3::rule<data_item_class, ast::DataItem> const data_item = "NAME=value";
 x3::rule<list_entry_class, ast::ListEntry> const list_entry = "value";
 x3::rule<setting_class, ast::Setting> const setting = "NAME=value";
-x3::rule<finish_item_class, ast::FinishItem> const finish_item = "NAME=value";
+x3::rule<finish_item_class, ast::FinishItem> const finish_item = "NAME=value or LOCATE";
 x3::rule<add_operation_class, ast::Operation> const add_operation = "term";
 x3::rule<value_class, double> const value = "number";
 // Named composites, so an expectation failure reads "expected expression", not a C++ type.
@@ -132,7 +132,7 @@ expression_type const expression_rule = "expression";
 assignment_type const assignment_rule = "assignment";
 data_list_type const data_list_rule = "list of NAME=value";
 setting_list_type const setting_list_rule = "list of NAME=value";
-finish_list_type const finish_list_rule = "list of NAME=value";
+finish_list_type const finish_list_rule = "list of NAME=value (and LOCATE)";
 name_list_type const name_list_rule = "list of names";
 function_table_type const function_table_rule = "NAME=x1,y1,x2,y2,...";
 lone_name_type const lone_name_rule = "name";
@@ -215,7 +215,8 @@ auto const setting_def = element_name_rule > '=' > value; // RELERR C(2)=1E-6
 auto const setting_list_rule_def = setting % ',';
 
 auto const finish_limit_def = signed_number | lone_name_rule;
-auto const finish_item_def = element_name_rule > '=' > finish_limit;
+// `VAR=limit`, or a bare word (LOCATE; sema refuses any other): no CSMP card has a bare word.
+auto const finish_item_def = element_name_rule >> -(x3::lit('=') > finish_limit);
 auto const finish_list_rule_def = finish_item % ',';
 
 auto const name_list_rule_def = element_name_rule % ',';

@@ -24,6 +24,7 @@ struct Accumulated {
     std::vector<std::string> print;
     std::string title;
     std::vector<FinishTest> finish;
+    bool locate_finish = false; // the FINISH card in force says LOCATE
     std::map<std::string, double> relerr, abserr;
     std::map<std::string, sema::FunctionTable> tables;
     std::vector<output::PlotRequest> plots;
@@ -36,7 +37,7 @@ void apply_reset(const std::vector<std::string>& names, Accumulated& acc) {
     for (const auto& n : names) {
         if (n == "PRINT") acc.print.clear();
         if (n == "OUTPUT" || n == "PRTPLT" || n == "LABEL") acc.plots.clear();
-        if (n == "FINISH") acc.finish.clear();
+        if (n == "FINISH") acc.finish.clear(), acc.locate_finish = false;
         if (n == "RANGE") acc.range.clear();
         if (n == "PREPAR") acc.prepar.clear();
     }
@@ -182,6 +183,7 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             acc.finish.clear();
             for (const auto& f : *block.finish)
                 acc.finish.push_back({f.variable, f.value, f.other});
+            acc.locate_finish = block.finish_locate;
         }
         for (const auto& v : block.relerr)
             acc.relerr[v.name] = v.value;
@@ -243,6 +245,7 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             rc.print = acc.print;
             rc.title = acc.title;
             rc.finish = acc.finish;
+            rc.locate_finish = acc.locate_finish;
             rc.relerr = acc.relerr;
             rc.abserr = acc.abserr;
             rc.tables = acc.tables;

@@ -33,6 +33,7 @@ struct RunConfig {
     std::vector<std::string> print;
     std::string title;
     std::vector<FinishTest> finish;
+    bool locate_finish = false; // FINISH ..., LOCATE: the run ends at the located crossing
     std::map<std::string, double> relerr, abserr;
     std::string family; // "K=0.5" when this run is one value of a multi-valued PARAMETER
     std::map<std::string, sema::FunctionTable> tables; // FUNCTION tables in force

@@ -1,6 +1,7 @@
 #include "run/simulation.hpp"
 
 #include "output/number_format.hpp"
+#include "run/impl_failure.hpp"
 #include "run/vm.hpp"
 
 #include <algorithm>
@@ -126,6 +127,8 @@ void Simulator::start(const RunConfig& rc) {
     observer_stop_ = false;
     k1_saved_ = false;
     located_ = false;
+    locate_finish_ = locate_option_ || rc.locate_finish; // --locate-finish, or FINISH ..., LOCATE
+    run_number_ = rc.number;
     left_limit_ = HUGE_VAL;
     forced_finish_ = -1;
     bad_derivative_.reset();
@@ -306,82 +309,9 @@ bool Simulator::runtime_fault(double time, Outcome& out) {
     if (mach_.failed_loop < 0) return false;
     const auto& loop = mach_.failed_program->loops[static_cast<std::size_t>(mach_.failed_loop)];
     const auto& st = m_.statements[loop.statement];
-    out.failure = Failure{st.loc, st.card,
-                          fmt::format("at TIME={}, the implicit loop of {} did not converge in {} "
-                                      "iterations (EXCEEDED MAXIMUM ITERATIONS ON IMPLICIT LOOP)",
-                                      time, st.name, lower::kMaxImplicitIterations)};
+    out.failure = Failure{st.loc, st.card, unconverged_loop_message(time, st.name, loop, mach_)};
     mach_.failed_loop = -1;
     return true;
-}
-
-// FINISH: stop when a variable reaches or crosses its limit from the side it started on.
-bool Simulator::finish_reached() {
-    if (forced_finish_ >= 0) { // CVODE's root finding found the crossing: this is the moment
-        const auto& f = finish_[static_cast<std::size_t>(forced_finish_)];
-        finish_name_ = f.name;
-        finish_value_ = v_[f.var];
-        forced_finish_ = -1;
-        return true;
-    }
-    for (auto& f : finish_) {
-        const double limit = f.other ? v_[*f.other] : f.value;
-        const int side = side_of(f);
-        if (f.side == 2) { // first check, at TIME 0
-            f.side = side;
-            if (side == 0 && warn_)
-                warn_({diag::Severity::Note,
-                       {},
-                       fmt::format("FINISH {}={} is met already at TIME 0 ({} = {}): the run ends "
-                                   "there",
-                                   f.name, f.other ? f.other_name : output::exact(limit), f.name,
-                                   output::exact(v_[f.var])),
-                       ""});
-        }
-        if (side == 0 || side != f.side) {
-            finish_name_ = f.name;
-            finish_value_ = v_[f.var];
-            return true;
-        }
-    }
-    return false;
-}
-
-int Simulator::side_of(const Finish& f) const {
-    const double d = v_[f.var] - (f.other ? v_[*f.other] : f.value);
-    return d > 0 ? 1 : (d < 0 ? -1 : 0);
-}
-
-bool Simulator::finish_met() const {
-    for (const auto& f : finish_) {
-        const int side = side_of(f);
-        if (f.side != 2 && (side == 0 || side != f.side)) return true;
-    }
-    return false;
-}
-
-// Bisection on the length of one step from t0: [lo, hi] always has FINISH unmet at lo and met
-// at hi. Each trial restores the accepted point (states, memory cells, everything) and takes
-// one step of `tab` to the middle, with its KEEP=1 pass, as an ordinary step would. The trial
-// steps are counted as steps and passes; RANGE sees only the final one.
-double Simulator::locate_crossing(const Tableau& tab, double t0, double t1, double delmin) {
-    double lo = t0, hi = t1;
-    auto step_to = [&](double t) {
-        v_ = snapshot_;
-        ranges_ = ranges_saved_;
-        k1_saved_ = false;
-        read_states(y0_);
-        rk_stages(tab, t0, t - t0, k_);
-        accept_step(t, t - t0);
-    };
-    while (hi - lo > delmin) {
-        const double mid = lo + (hi - lo) / 2;
-        if (!(mid > lo && mid < hi)) break; // the spacing of doubles
-        step_to(mid);
-        (finish_met() ? hi : lo) = mid;
-    }
-    if (hi != t1) step_to(hi);
-    located_ = true;
-    return hi;
 }
 
 void Simulator::emit(double time, output::RowKind row,

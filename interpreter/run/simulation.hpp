@@ -128,8 +128,9 @@ class Simulator {
     // FINISH stops at the end of the step in which its condition is met, as CSMP did. With
     // `on`, the step is instead cut back by bisection until the crossing is bracketed within
     // DELMIN, and the run ends at the first time found where the condition holds
-    // (Outcome::finish_located). CVODE's methods locate it by root finding either way.
-    void set_locate_finish(bool on) { locate_finish_ = on; }
+    // (Outcome::finish_located). CVODE's methods locate it by root finding either way. A run
+    // whose FINISH card says LOCATE (RunConfig::locate_finish) locates without it.
+    void set_locate_finish(bool on) { locate_option_ = on; }
 
     // The slot array after the last run (for tests).
     [[nodiscard]] double value(const std::string& name) const { return v_[m_.slot(name)]; }
@@ -142,6 +143,7 @@ class Simulator {
         int side = 0; // sign of (var - limit) at the first check
         std::string name;
         std::string other_name; // the limit's variable, if any
+        double before_gap = 0, before_time = 0; // variable - limit at the last unmet check
     };
 
     void start(const RunConfig& rc);
@@ -164,6 +166,8 @@ class Simulator {
     [[nodiscard]] double next_switch(double after) const;
     bool check_finite(double time, Outcome& out) const;
     bool finish_reached();
+    // A note: the run ended at TIME `time`, past the crossing of `f` (run/finish.cpp).
+    void overshoot_note(const Finish& f, double limit, double time) const;
     // The sign of (variable - limit) of one FINISH condition now.
     [[nodiscard]] int side_of(const Finish& f) const;
     // Whether a FINISH condition holds now (no side effects; the sides are armed already).
@@ -246,7 +250,9 @@ class Simulator {
     std::vector<lower::Slot> record_; // plotted, not printed
     std::vector<std::string> record_names_;
     std::vector<output::RangeEntry> ranges_;
-    bool locate_finish_ = false;
+    bool locate_option_ = false; // set_locate_finish
+    bool locate_finish_ = false; // this run locates its FINISH crossing
+    int run_number_ = 1;         // RunConfig::number, for notes
     bool steps_wanted_ = false;    // a writer takes every accepted step (--plot)
     bool located_ = false;         // this run's FINISH crossing was located
     std::vector<double> snapshot_; // the accepted point before the step (locate_finish_)

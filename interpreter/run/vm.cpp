@@ -117,26 +117,52 @@ inline bool jump(const lower::Program& p, std::size_t& pc, std::uint32_t target,
     return !m.bad_array;
 }
 
-// The end of an IMPL loop's statements: plain substitution Y <- FOFY until
-// |FOFY - Y| <= ERRB * max(|Y|, 1); unless converged, back to the loop's first statement.
+// IMPLSC's next iterate: the secant through the last two iterates of the residual
+// g(Y) = FOFY - Y,  Y' = Y - g(Y) (Y - Y0) / (g(Y) - g(Y0)),  which converges near a simple root
+// whatever dFOFY/dY is (not 1). The first iteration of a pass, a flat secant or a non-finite
+// value takes the plain substitution step Y' = FOFY instead.
+double secant_next(const lower::ImplicitLoopInfo& loop, double* v, double y, double f, bool first) {
+    const double gap = f - y, before_y = v[loop.before_y], before_gap = v[loop.before_gap];
+    v[loop.before_y] = y;
+    v[loop.before_gap] = gap;
+    if (first || gap == before_gap) return f;
+    const double next = y - gap * (y - before_y) / (gap - before_gap);
+    return std::isfinite(next) ? next : f;
+}
+
+// The end of an IMPL loop's statements: unless |FOFY - Y| <= ERRB * max(|Y|, 1), the next Y
+// (plain substitution Y <- FOFY, or the secant step for IMPLSC) and back to the loop's first
+// statement; at the limit the pass goes on with Y = FOFY and the run ends (m.failed_loop).
 bool implicit_loop(const lower::Program& p, std::size_t& pc, const lower::Instr& i, Machine& m,
                    const stdlib::Pass& pass) {
     double* v = m.v;
     const lower::ImplicitLoopInfo& loop = p.loops[i.c];
     const double y = v[loop.y], f = v[loop.fofy];
     const bool converged = std::fabs(f - y) <= v[loop.errb] * std::max(std::fabs(y), 1.0);
-    v[loop.y] = f;
+    const double n = v[loop.counter] + 1; // this pass's iterations, this one included
     if (converged) {
+        v[loop.y] = f;
         v[loop.counter] = 0;
+        v[loop.iterations] = n;
         if (pass.commit || pass.first) v[loop.guess] = f; // stage passes leave it
-    } else if (++v[loop.counter] >= lower::kMaxImplicitIterations) {
+        return true;
+    }
+    constexpr int limit = lower::kMaxImplicitIterations;
+    if (const int k = static_cast<int>(n) - (limit - Machine::kLoopTrail) - 1; k >= 0) {
+        m.trail_y[k] = y;
+        m.trail_fofy[k] = f;
+    }
+    if (n >= limit) {
+        v[loop.y] = f;
         v[loop.counter] = 0;
+        v[loop.iterations] = n;
         m.failed_loop = static_cast<int>(i.c);
         m.failed_program = &p;
-    } else {
-        return jump(p, pc, loop.start, m); // the loop's first statement next
+        return true;
     }
-    return true;
+    v[loop.counter] = n;
+    v[loop.y] = loop.secant ? secant_next(loop, v, y, f, n == 1) : f;
+    return jump(p, pc, loop.start, m); // the loop's first statement next
 }
 
 // One instruction of `p` at `pc`, for compiled code: the next instruction, or -1 when the pass

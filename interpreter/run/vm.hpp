@@ -24,6 +24,9 @@ struct Machine {
     bool table_warning = false; // set when a function generator first leaves its table
     int failed_loop = -1;       // an IMPL loop that did not converge (index), sticky
     const lower::Program* failed_program = nullptr;
+    // The last kLoopTrail iterates (Y, FOFY) of the loop that did not converge, oldest first.
+    static constexpr int kLoopTrail = 4;
+    double trail_y[kLoopTrail] = {}, trail_fofy[kLoopTrail] = {};
     // A subscript outside its array: the pass stops there and the run ends (sticky).
     const lower::ArrayRef* bad_array = nullptr;
     double bad_index = 0;

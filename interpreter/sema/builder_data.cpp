@@ -155,20 +155,39 @@ void ModelBuilder::print_card(const ast::Card& c) {
 
 void ModelBuilder::finish_card(const ast::Card& c) {
     std::vector<FinishCondition> list;
+    bool locate = false;
+    std::size_t locate_at = 0;
     for (const auto& f : std::get<std::vector<ast::FinishItem>>(c.body)) {
+        if (!f.limit) { // csmp's option: end the run at the crossing (docs/language.md 5.4)
+            if (f.variable.id == "LOCATE") {
+                locate = true;
+                locate_at = f.variable.offset;
+            } else {
+                error(c, f.variable.offset,
+                      "FINISH " + f.variable.id + " needs a limit (" + f.variable.id +
+                          "=value or " + f.variable.id +
+                          "=VARIABLE); the only word FINISH takes alone is LOCATE");
+            }
+            continue;
+        }
         FinishCondition fc;
         static_cast<Located&>(fc) = where(c, f.variable.offset);
         auto names = elements(c, f.variable, false);
         if (names.size() != 1) continue;
         fc.variable = names.front();
 
-        if (const auto* num = boost::get<ast::Number>(&f.limit.get()))
+        if (const auto* num = boost::get<ast::Number>(&f.limit->get()))
             fc.value = num->value;
         else
-            fc.other = boost::get<ast::Name>(f.limit.get()).id;
+            fc.other = boost::get<ast::Name>(f.limit->get()).id;
         list.push_back(std::move(fc));
     }
+    if (locate && list.empty())
+        error(c, locate_at,
+              "FINISH LOCATE needs a condition on the same card (FINISH H=0.0, LOCATE): a "
+              "FINISH card replaces the conditions of the earlier ones");
     run().finish = std::move(list);
+    run().finish_locate = locate;
 }
 
 void ModelBuilder::end_card(const ast::Card& c) {

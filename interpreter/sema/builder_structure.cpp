@@ -108,6 +108,7 @@ void ModelBuilder::open_implicit_loop(const ast::Card& c, const ast::Call& call,
     g.fofy = fofy->id;
     g.ic = &call.args[0];
     g.errb = &call.args[1];
+    g.secant = call.function.id == "IMPLSC";
     s.group = static_cast<int>(sec.groups.size());
     open_group_ = s.group;
     open_group_card_ = where(c, call.offset);

@@ -77,6 +77,7 @@ struct ImplicitGroup {
     const ast::Expr* ic = nullptr;
     const ast::Expr* errb = nullptr;
     bool closed = false;
+    bool secant = false; // Y = IMPLSC(...): solved by the secant method, not plain substitution
 };
 
 struct Section {
@@ -134,6 +135,7 @@ struct RunBlock {
     std::optional<std::vector<std::pair<std::string, Located>>> print;
     std::optional<std::string> title;
     std::optional<std::vector<FinishCondition>> finish;
+    bool finish_locate = false; // FINISH ..., LOCATE: end the run at the crossing
     std::vector<NamedValue> relerr, abserr;
     std::map<std::string, FunctionTable> tables; // FUNCTION cards (they persist like data)
     Located end;                                 // the END card (loc.line == 0 when implied)
