@@ -66,6 +66,9 @@ struct TranslateOptions {
     // $XDG_CACHE_HOME/csmp/native, else ~/.cache/csmp/native).
     bool compile = false;
     std::string compile_cache;
+    // Raised while the compiler runs (the CLI's SIGINT/SIGTERM flag): it is killed and the
+    // deck is left interpreted, with a warning. Its bounds: docs/security.md, "Compile mode".
+    const std::atomic<bool>* compile_cancel = nullptr;
 };
 
 // What compile mode did for a model (Model::compiled()).

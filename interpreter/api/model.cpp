@@ -47,6 +47,7 @@ pipeline::Options stage_options(const TranslateOptions& o) {
     p.native = api::bundled_module;
     p.compile = o.compile;
     p.compile_options.cache_dir = o.compile_cache;
+    p.compile_options.cancel = o.compile_cancel;
     return p;
 }
 

@@ -41,7 +41,14 @@ std::optional<Model> translate(const std::string& path, const Loading& how, int&
     options.set = how.set;
     options.limits = how.limits;
     options.compile = how.compile;
-    return Model::translate(*text, path, options);
+    options.compile_cancel = &g_stop; // the compiler is killed on SIGINT/SIGTERM
+    auto model = Model::translate(*text, path, options);
+    if (how.compile && g_stop.load()) {
+        std::fprintf(stderr, "csmp: interrupted while compiling the deck\n");
+        code = kInterrupted + g_signal;
+        return std::nullopt;
+    }
+    return model;
 }
 
 std::optional<Model> load(const std::string& path, const Loading& how, int& code) {

@@ -48,4 +48,13 @@ struct Context {
 // One compiled program.
 using Entry = void (*)(Context* cx);
 
+// The version of this convention: raised whenever Context or the function types above change,
+// so a library compiled for another csmp is refused after loading (its embedded stamp, below,
+// names the version it was compiled for).
+constexpr int kAbiVersion = 2;
+
+// Every library also exports `extern "C" const char* csmp_library_stamp()`, returning
+// "csmp-native abi V key K": the ABI version and the cache key it was compiled under
+// (native/compiler.cpp checks both before calling any program).
+
 } // namespace csmp::native

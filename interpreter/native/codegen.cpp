@@ -206,6 +206,15 @@ std::string entry_name(std::size_t k) {
     return fmt::format("csmp_program_{}", k);
 }
 
+const char* stamp_symbol() {
+    return "csmp_library_stamp";
+}
+
+std::string stamp_definition(const std::string& stamp) {
+    // The stamp is csmp's own text (letters, digits, spaces): no escaping is needed.
+    return fmt::format("extern \"C\" const char {}[] = \"{}\";\n", stamp_symbol(), stamp);
+}
+
 GeneratedSource generate_source(lower::LoweredModel& m) {
     GeneratedSource g;
     std::vector<Program*> all{&m.initial, &m.ic, &m.dynamic, &m.terminal, &m.prologue};

@@ -25,6 +25,14 @@ struct GeneratedSource {
 // The name of program k's function in the generated source.
 std::string entry_name(std::size_t k);
 
+// The name of the stamp every library exports (native/abi.hpp): a C string, not a function,
+// so checking a library of unknown origin calls none of its code.
+const char* stamp_symbol();
+
+// The definition of that stamp, appended to a generated source (after its key is computed
+// from the rest): `extern "C" const char csmp_library_stamp[] = "...";`.
+std::string stamp_definition(const std::string& stamp);
+
 // The C++ source of every non-empty program of `m` (its sections, the prologue and the deck's
 // subprograms).
 GeneratedSource generate_source(lower::LoweredModel& m);

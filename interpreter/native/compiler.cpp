@@ -1,12 +1,17 @@
 #include "native/compiler.hpp"
 
+#include "native/abi.hpp"
+#include "native/bounded_process.hpp"
+#include "native/cache_files.hpp"
+#include "native/cache_folder.hpp"
 #include "native/codegen.hpp"
+#include "native/compile_bounds.hpp"
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,9 +19,7 @@
 
 #if !defined(__EMSCRIPTEN__)
 #include <dlfcn.h>
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #endif
 
@@ -42,12 +45,15 @@ const std::vector<std::string> kFlags = {
     "-std=c++17",      "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math",
     "-Wl,--as-needed", "-w"};
 
+// The names inside a compile's work folder (the compiler runs there, so the library's bytes
+// do not depend on the folder's random name).
+constexpr const char* kWorkSource = "deck.cpp";
+constexpr const char* kWorkLibrary = "deck.so";
+constexpr const char* kWorkLog = "compiler.log";
+constexpr const char* kWorkSum = "deck.sum";
+
 std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
-    for (unsigned char c : s) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
+    return native::fnv1a(h, s.data(), s.size());
 }
 
 std::string env(const char* name) {
@@ -77,62 +83,13 @@ std::string find_compiler(const CompileOptions& o) {
     return "";
 }
 
-fs::path cache_dir(const CompileOptions& o) {
-    if (!o.cache_dir.empty()) return o.cache_dir;
-    if (auto d = env("CSMP_CACHE_DIR"); !d.empty()) return d;
-    if (auto d = env("XDG_CACHE_HOME"); !d.empty()) return fs::path(d) / "csmp" / "native";
-    if (auto d = env("HOME"); !d.empty()) return fs::path(d) / ".cache" / "csmp" / "native";
-    return fs::temp_directory_path() / fmt::format("csmp-{}", ::getuid()) / "native";
-}
-
-// A name no other process or thread is using: for files renamed into place.
-std::string unique_suffix() {
-    static std::atomic<unsigned> counter{0};
-    return fmt::format(".{}.{}.tmp", ::getpid(), counter.fetch_add(1));
-}
-
-bool write_file(const fs::path& to, const std::string& text) {
-    const fs::path tmp = to.string() + unique_suffix();
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out.flush()) return false;
-    }
-    std::error_code ec;
-    fs::rename(tmp, to, ec);
-    return !ec;
-}
-
-// Runs `argv` without a shell, its output (both streams) into `log`; its exit status.
-int run_process(const std::vector<std::string>& argv, const fs::path& log) {
-    std::vector<char*> args;
-    for (const auto& a : argv)
-        args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const pid_t pid = ::fork();
-    if (pid < 0) return -1;
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-        }
-        ::execv(args[0], args.data());
-        ::_exit(127);
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) return -1;
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// The first lines of the compiler's messages, for a diagnostic.
+// The first lines of the compiler's messages, for a diagnostic: on one line (a diagnostic
+// escapes a newline), joined by " | ".
 std::string head_of(const fs::path& log, int lines) {
     std::ifstream in(log);
     std::string out, line;
     while (lines-- > 0 && std::getline(in, line))
-        out += "\n  " + line;
+        out += (out.empty() ? " " : " | ") + line;
     return out;
 }
 
@@ -142,18 +99,163 @@ struct LibraryCloser {
     }
 };
 
+// Loads `path` and checks the stamp it exports (native/abi.hpp) is `stamp`: the handle, or
+// nothing with `why`. strncmp stops at the first difference or at either string's end, so a
+// shorter stamp is never read past.
+void* load_stamped(const fs::path& path, const std::string& stamp, std::string& why) {
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* e = ::dlerror();
+        why = fmt::format("cannot be loaded ({})", e ? e : "dlopen failed");
+        return nullptr;
+    }
+    const auto* found = static_cast<const char*>(::dlsym(handle, stamp_symbol()));
+    if (!found) {
+        why = fmt::format("has no {}: it is not a library of csmp's compile mode", stamp_symbol());
+    } else if (std::strncmp(found, stamp.c_str(), stamp.size() + 1) != 0) {
+        why = fmt::format("was compiled for another deck or another csmp (its stamp is not "
+                          "'{}')",
+                          stamp);
+    } else {
+        return handle;
+    }
+    ::dlclose(handle);
+    return nullptr;
+}
+
+// A cached library checked before use: its size and hash against the side file (before
+// loading it: loading runs its constructors), then its stamp. The handle, or nothing with
+// `why` (the library is then to be removed).
+void* open_cached(const fs::path& lib, const fs::path& sum, const std::string& stamp,
+                  std::string& why) {
+    const auto text = read_small_file(sum, 4096);
+    const auto want = text ? parse_sum(*text) : std::nullopt;
+    if (!want) {
+        why = fmt::format("has no valid side file {}", sum.filename().string());
+        return nullptr;
+    }
+    const auto got = digest_of(lib);
+    if (!got) {
+        why = "is not a regular file that can be read";
+        return nullptr;
+    }
+    if (!(*got == *want)) {
+        why = fmt::format("does not match its side file (size {} against {}, hash {:016x} "
+                          "against {:016x}): damaged or replaced",
+                          got->size, want->size, got->hash, want->hash);
+        return nullptr;
+    }
+    return load_stamped(lib, stamp, why);
+}
+
+// Why the compiler's run failed, or "" when it exited 0.
+std::string compiler_failure(const ProcessOutcome& r, const std::string& compiler,
+                             const CompileBounds& b, const fs::path& shown_source,
+                             const fs::path& log) {
+    switch (r.kind) {
+    case ProcessOutcome::Exited:
+        if (r.code == 0) return "";
+        return fmt::format("{} failed (exit {}) on {} (its memory bounded to {} MB: "
+                           "CSMP_COMPILE_MEMORY):{}",
+                           compiler, r.code, shown_source.string(), b.megabytes, head_of(log, 5));
+    case ProcessOutcome::Signalled:
+        return fmt::format("{} was killed by signal {} on {} (its bounds: {} MB of memory, "
+                           "CSMP_COMPILE_MEMORY; {} s, CSMP_COMPILE_TIMEOUT):{}",
+                           compiler, r.code, shown_source.string(), b.megabytes, b.seconds,
+                           head_of(log, 5));
+    case ProcessOutcome::TimedOut:
+        return fmt::format("{} took longer than {} s (CSMP_COMPILE_TIMEOUT) on {} and was "
+                           "stopped",
+                           compiler, b.seconds, shown_source.string());
+    case ProcessOutcome::Cancelled:
+        return fmt::format("interrupted while {} was compiling the deck; it was stopped", compiler);
+    case ProcessOutcome::NotStarted: break;
+    }
+    return fmt::format("cannot start {}", compiler);
+}
+
+struct Build {
+    const std::string& compiler;
+    const CompileBounds& bounds;
+    const CompileOptions& options;
+    fs::path dir, lib, sum, source; // in the cache
+    std::string key, stamp, text;
+};
+
+// Compiles `b.text` in a private work folder, loads and checks the result, then moves the
+// library, its source and (last) its side file into the cache: the handle, or nothing with
+// `why`.
+void* build(const Build& b, std::string& why) {
+    const auto work = make_work_folder(b.dir, "tmp-" + b.key);
+    if (!work) {
+        why = fmt::format("cannot make a work folder in {}: {}", b.dir.string(),
+                          std::strerror(errno));
+        return nullptr;
+    }
+    std::error_code ec;
+    struct Cleanup {
+        fs::path p;
+        ~Cleanup() {
+            std::error_code e;
+            fs::remove_all(p, e);
+        }
+    } cleanup{*work};
+    if (!write_new_file(*work / kWorkSource, b.text)) {
+        why = fmt::format("cannot write {}", (*work / kWorkSource).string());
+        return nullptr;
+    }
+    std::vector<std::string> argv{b.compiler};
+    argv.insert(argv.end(), kFlags.begin(), kFlags.end());
+    argv.insert(argv.end(), {"-o", kWorkLibrary, kWorkSource});
+    const ProcessOutcome r = run_bounded(argv, *work, *work / kWorkLog,
+                                         {b.bounds.seconds, b.bounds.megabytes, b.options.cancel});
+    // The source is kept in the cache either way: a failure's message names it.
+    fs::rename(*work / kWorkSource, b.source, ec);
+    const fs::path shown = ec ? *work / kWorkSource : b.source;
+    if (why = compiler_failure(r, b.compiler, b.bounds, shown, *work / kWorkLog); !why.empty())
+        return nullptr;
+
+    const fs::path built = *work / kWorkLibrary;
+    const auto digest = digest_of(built);
+    if (!digest) {
+        why = fmt::format("{} made no library", b.compiler);
+        return nullptr;
+    }
+    // Loaded from the work folder, which no one else can write: what is checked is what runs.
+    void* handle = load_stamped(built, b.stamp, why);
+    if (!handle) {
+        why = fmt::format("the library {} made {}", b.compiler, why);
+        return nullptr;
+    }
+    fs::rename(built, b.lib, ec);
+    if (ec) {
+        ::dlclose(handle);
+        why = fmt::format("cannot move the library into the cache: {}", ec.message());
+        return nullptr;
+    }
+    // After the rename: a side file always describes a library that was in place. A failure
+    // here only costs the next run a compile.
+    if (write_new_file(*work / kWorkSum, sum_text(*digest)))
+        fs::rename(*work / kWorkSum, b.sum, ec);
+    return handle;
+}
+
 } // namespace
 
 std::optional<Compiled> compile(lower::LoweredModel& m, const CompileOptions& options,
                                 std::string& why) {
     const auto t0 = std::chrono::steady_clock::now();
+    const auto bounds = compile_bounds(why);
+    if (!bounds) return std::nullopt;
     GeneratedSource src = generate_source(m);
     Compiled out;
     out.programs = src.programs.size();
     out.instructions = src.instructions;
-    if (src.instructions > kMaxCompiledInstructions) {
-        why = fmt::format("the deck's {} instructions are more than compile mode takes ({})",
-                          src.instructions, kMaxCompiledInstructions);
+    if (src.instructions > bounds->instructions) {
+        why = fmt::format("the deck's {} instructions are more than compile mode takes ({}: "
+                          "CSMP_COMPILE_MAX_INSTRUCTIONS); compiling it would take longer than "
+                          "it saves",
+                          src.instructions, bounds->instructions);
         return std::nullopt;
     }
     const std::string compiler = find_compiler(options);
@@ -162,65 +264,48 @@ std::optional<Compiled> compile(lower::LoweredModel& m, const CompileOptions& op
         return std::nullopt;
     }
 
-    // The cache key: the source, the flags and the compiler (its path, size and date).
-    std::uint64_t h = fnv1a(14695981039346656037ull, src.text);
+    // The cache key: the source, the flags, the ABI version and the compiler (its path, size
+    // and date). The library's stamp names the key, so it is appended after hashing.
+    std::uint64_t h = fnv1a(kFnvBasis, src.text);
     for (const auto& f : kFlags)
         h = fnv1a(h, f);
     struct stat st {};
     ::stat(compiler.c_str(), &st);
-    h = fnv1a(h, fmt::format("{}:{}:{}", compiler, st.st_size, st.st_mtime));
-    const std::string key = fmt::format("{:016x}", h);
+    h = fnv1a(h, fmt::format("{}:{}:{}:abi{}", compiler, st.st_size, st.st_mtime, kAbiVersion));
+    Build b{compiler, *bounds, options};
+    b.key = fmt::format("{:016x}", h);
+    b.stamp = fmt::format("csmp-native abi {} key {}", kAbiVersion, b.key);
+    b.text = src.text + stamp_definition(b.stamp);
 
-    const fs::path dir = cache_dir(options);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) {
-        why = fmt::format("cannot make the cache folder {}: {}", dir.string(), ec.message());
-        return std::nullopt;
-    }
-    fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
-    const fs::path lib = dir / (key + ".so");
-    out.library_path = lib.string();
+    const auto dir = cache_folder(options.cache_dir, why);
+    if (!dir) return std::nullopt;
+    b.dir = *dir;
+    b.lib = b.dir / (b.key + ".so");
+    b.sum = b.dir / (b.key + ".sum");
+    b.source = b.dir / (b.key + ".cpp");
+    out.library_path = b.lib.string();
 
     void* handle = nullptr;
-    if (fs::exists(lib)) {
-        handle = ::dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (handle)
+    struct stat lst {};
+    if (::lstat(b.lib.c_str(), &lst) == 0) {
+        std::string bad;
+        handle = open_cached(b.lib, b.sum, b.stamp, bad);
+        if (handle) {
             out.cached = true;
-        else
-            fs::remove(lib, ec); // damaged: compiled again below
+        } else {
+            out.notes.push_back(fmt::format("the cached library {} {}; it was removed and "
+                                            "compiled again",
+                                            b.lib.string(), bad));
+            std::error_code ec;
+            fs::remove(b.lib, ec);
+            fs::remove(b.sum, ec);
+        }
     }
+    if (!handle) handle = build(b, why);
     if (!handle) {
-        const fs::path source = dir / (key + ".cpp");
-        if (!write_file(source, src.text)) {
-            why = fmt::format("cannot write {}", source.string());
-            return std::nullopt;
-        }
-        const fs::path tmp = lib.string() + unique_suffix();
-        const fs::path log = dir / (key + unique_suffix() + ".log");
-        std::vector<std::string> argv{compiler};
-        argv.insert(argv.end(), kFlags.begin(), kFlags.end());
-        argv.insert(argv.end(), {"-o", tmp.string(), source.string()});
-        const int status = run_process(argv, log);
-        if (status != 0) {
-            why = fmt::format("{} failed (exit {}) on {}:{}", compiler, status, source.string(),
-                              head_of(log, 5));
-            fs::remove(tmp, ec);
-            fs::remove(log, ec);
-            return std::nullopt;
-        }
-        fs::remove(log, ec);
-        fs::rename(tmp, lib, ec);
-        if (ec) {
-            why = fmt::format("cannot move the library into the cache: {}", ec.message());
-            fs::remove(tmp, ec);
-            return std::nullopt;
-        }
-        handle = ::dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!handle) {
-            why = fmt::format("cannot load {}: {}", lib.string(), ::dlerror());
-            return std::nullopt;
-        }
+        for (auto it = out.notes.rbegin(); it != out.notes.rend(); ++it)
+            why = *it + "; " + why;
+        return std::nullopt;
     }
     out.library.reset(handle, LibraryCloser{});
 
@@ -228,7 +313,7 @@ std::optional<Compiled> compile(lower::LoweredModel& m, const CompileOptions& op
     for (std::size_t k = 0; k < src.programs.size(); ++k) {
         void* sym = ::dlsym(handle, entry_name(k).c_str());
         if (!sym) {
-            why = fmt::format("{} has no {}", lib.string(), entry_name(k));
+            why = fmt::format("{} has no {}", b.lib.string(), entry_name(k));
             return std::nullopt;
         }
         entries.push_back(reinterpret_cast<Entry>(sym));

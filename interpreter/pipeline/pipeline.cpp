@@ -83,6 +83,8 @@ std::unique_ptr<Translation> translate(const std::string& source, const std::str
         std::string why;
         t->native = native::compile(t->lowered, options.compile_options, why);
         if (!t->native) t->sink.warning({}, "compile mode: " + why + "; the deck runs interpreted");
+        for (const auto& note : t->native ? t->native->notes : std::vector<std::string>{})
+            t->sink.warning({}, "compile mode: " + note);
     }
     return t;
 }
