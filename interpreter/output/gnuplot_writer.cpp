@@ -1,28 +1,42 @@
 #include "output/gnuplot_writer.hpp"
 
+#include "io/spawn.hpp"
 #include "output/number_format.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
+#include <string_view>
 
 namespace csmp::output {
 
 namespace {
+// Text as a gnuplot string. Deck text (TITLE, LABEL) is the user's, not commands: gnuplot
+// substitutes `...` (a shell command) inside double quotes and processes escapes there, but
+// inside single quotes it does neither and '' stands for one quote (gnuplot's "help quotes";
+// tests/unit/no_shell_test.cpp). A control character cannot stand inside a quoted string (a
+// newline would end the command), so each is spliced in as its own double-quoted octal escape,
+// which holds no backquote: 'A'."\n".'B' is a title of two lines (LABEL cards), the `.` being
+// gnuplot's string concatenation.
 std::string quoted(const std::string& s) {
-    std::string out = "\"";
+    std::string out = "'";
     for (char c : s) {
-        if (c == '\n') { // a title of several LABEL cards: one line each
-            out += "\\n";
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            out += u == '\n' ? std::string("'.\"\\n\".'") : fmt::format("'.\"\\{:03o}\".'", u);
             continue;
         }
-        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\'') out += '\'';
         out += c;
     }
-    return out + "\"";
+    return out + "'";
+}
+
+std::string file_name(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 // The shortest text that reads back as `v`, appended without allocating (the data lines are
@@ -61,8 +75,29 @@ GnuplotWriter::~GnuplotWriter() {
     if (data_) std::fclose(data_);
 }
 
+bool GnuplotWriter::writes_file(const std::string& name) {
+    // run<R>.dat, run<R>_plot<K>.svg, run<R>_plot<K>.gp: R and K decimal numbers.
+    std::size_t at = 0;
+    auto word = [&](const char* w) {
+        const std::string_view v(w);
+        if (name.compare(at, v.size(), v) != 0) return false;
+        at += v.size();
+        return true;
+    };
+    auto number = [&] {
+        const std::size_t from = at;
+        while (at < name.size() && name[at] >= '0' && name[at] <= '9')
+            ++at;
+        return at > from;
+    };
+    auto rest = [&](const char* w) { return name.compare(at, std::string::npos, w) == 0; };
+    if (!word("run") || !number()) return false;
+    if (rest(".dat")) return true;
+    return word("_plot") && number() && (rest(".svg") || rest(".gp"));
+}
+
 std::string GnuplotWriter::check_available() {
-    if (std::system("gnuplot --version > /dev/null 2>&1") != 0)
+    if (!io::run_program({"gnuplot", "--version"}).ok())
         return "gnuplot is not installed (tools/setup installs Debian's gnuplot-nox)";
     return "";
 }
@@ -202,13 +237,15 @@ void GnuplotWriter::draw(const Figure& f) {
         if (runs_[i].rows > 0) runs.push_back(&runs_[i]);
     }
     if (runs.empty()) return;
+    // The script names its files relative to DIR, where gnuplot runs: no folder name (the
+    // user's --plot text) is in it, and `cd DIR && gnuplot run1_plot1.gp` redraws.
     const std::string base = dir_ + "/" + f.stem;
     std::string title = f.title.empty() ? runs.front()->title : f.title;
     if (title.empty()) title = f.name;
     if (title.empty()) title = "CSMP run " + std::to_string(runs.front()->number);
 
     std::string gp = "set terminal svg size 800,500 dynamic font 'Helvetica,12'\n";
-    gp += "set output " + quoted(base + ".svg") + "\n";
+    gp += "set output " + quoted(f.stem + ".svg") + "\n";
     gp += "set title " + quoted(title) + " noenhanced\n";
     gp += "set xlabel " + quoted(f.x) + " noenhanced\n";
     gp += "set grid\nset key outside right top noenhanced\n";
@@ -238,8 +275,8 @@ void GnuplotWriter::draw(const Figure& f) {
             if (several)
                 legend = f.ys.size() > 1 ? f.ys[i].name + ", " + runs[r]->label : runs[r]->label;
             plot += fmt::format("{}{} using {}:{} with {} lw 2 lc {} dt {} title {}",
-                                first ? "" : ", \\\n     ", quoted(runs[r]->data), xc, yc,
-                                stairs ? "steps" : "lines", several ? r + 1 : i + 1,
+                                first ? "" : ", \\\n     ", quoted(file_name(runs[r]->data)), xc,
+                                yc, stairs ? "steps" : "lines", several ? r + 1 : i + 1,
                                 several ? i + 1 : 1, quoted(legend));
             first = false;
         }
@@ -256,17 +293,10 @@ void GnuplotWriter::draw(const Figure& f) {
         problems_.push_back("cannot write " + base + ".gp");
         return;
     }
-    const std::string cmd = "gnuplot " + quoted(base + ".gp") + " 2>&1";
-    std::FILE* run = popen(cmd.c_str(), "r");
-    std::string said;
-    if (run) {
-        char buf[256];
-        while (std::fgets(buf, sizeof buf, run))
-            said += buf;
-    }
-    const int status = run ? pclose(run) : -1;
-    if (status != 0)
-        problems_.push_back("gnuplot failed on " + base + ".gp: " + said);
+    // No shell: the folder and the script's name go to gnuplot as they are.
+    const auto ran = io::run_program({"gnuplot", f.stem + ".gp"}, dir_);
+    if (!ran.ok())
+        problems_.push_back("gnuplot failed on " + base + ".gp: " + ran.output);
     else
         written_.push_back(base + ".svg");
 }

@@ -6,7 +6,10 @@
 //                            rows; see below): TIME, the PRINT variables, then the plotted ones
 //   DIR/run<R>_plot<K>.svg   one figure per OUTPUT request, and per PRTPLT variable, of the run
 //                            R that first asked for it (K: its place among that run's figures),
-//                            with .gp, the gnuplot script, beside it
+//                            with .gp, the gnuplot script, beside it (its files named
+//                            relative to DIR: `cd DIR && gnuplot run1_plot1.gp` redraws)
+// gnuplot is started without a shell, in DIR, and every text in a script (TITLE, LABEL, the
+// names) is a single-quoted gnuplot string: no deck text or folder name runs as a command.
 // A run without OUTPUT or PRTPLT requests has one figure per PRINT variable. The runs of a
 // PARAMETER family and reruns asking for the same figure (same variables, limits, LABELs) are
 // drawn in that one figure, a legend entry per run ("run 2: K = .50000", RunHeader::family).
@@ -47,6 +50,9 @@ class GnuplotWriter final : public Writer {
     // be drawn does not stop the other output.
     bool close() override;
 
+    // Whether `name` is a file name this writer makes in its folder (run1.dat,
+    // run1_plot2.svg, run1_plot2.gp): the command line keeps other results off them.
+    static bool writes_file(const std::string& name);
     // Whether gnuplot can be run; a reason when it cannot.
     static std::string check_available();
     // The images written so far, and any failure to write them.

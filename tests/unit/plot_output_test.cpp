@@ -205,7 +205,9 @@ STOP
         EXPECT_NE(svg.find(legend), std::string::npos) << legend;
     EXPECT_NE(svg.find("DECAY FOR THREE K"), std::string::npos);
     // Two LABEL cards: a title of two lines.
-    EXPECT_NE(gp.find("set title \"DECAY FOR THREE K\\nEXP(-K*TIME)\""), std::string::npos) << gp;
+    // (single-quoted gnuplot strings, the newline spliced in: no_shell_test.cpp)
+    EXPECT_NE(gp.find("set title 'DECAY FOR THREE K'.\"\\n\".'EXP(-K*TIME)'"), std::string::npos)
+        << gp;
     // And the print tables say which run each is, and its value.
     EXPECT_NE(r.listing.find("\n  RUN 2   K = .30000\n  TIME"), std::string::npos) << r.listing;
 }
