@@ -22,17 +22,54 @@ std::string quoted(const std::string& s) {
     return "\"" + escaped(s) + "\"";
 }
 
-// Its place and output names (the first four of a long procedural list), then its card.
+// Its place and name, then its card's place. A procedural block is named by what it is and
+// every output (statement_name), four names a line: no one output stands for it.
 std::string label(const pipeline::Translation& t, int n, const Node& nd) {
-    constexpr std::size_t kShown = 4;
-    const auto& outs = nd.st->outputs;
-    std::string names;
-    for (std::size_t k = 0; k < outs.size() && k < kShown; ++k)
-        names += (k ? ", " : "") + outs[k];
-    if (outs.size() > kShown) names += fmt::format(", ... ({} in all)", outs.size());
-    return "\"" + escaped(fmt::format("#{} {}", n + 1, names)) + "\\n" +
-           escaped(where(t, nd.st->loc)) + "\"";
+    constexpr std::size_t kPerLine = 4;
+    const auto& st = *nd.st;
+    std::string text;
+    if (!st.procedural) {
+        std::string names;
+        for (std::size_t k = 0; k < st.outputs.size(); ++k)
+            names += (k ? ", " : "") + st.outputs[k];
+        text = escaped(fmt::format("#{} {}", n + 1, names));
+    } else {
+        text = escaped(fmt::format("#{} {}", n + 1, procedural_kind(st)));
+        for (std::size_t k = 0; k < st.outputs.size(); k += kPerLine) {
+            std::string names;
+            for (std::size_t j = k; j < st.outputs.size() && j < k + kPerLine; ++j)
+                names += (j > k ? ", " : "") + st.outputs[j];
+            text += "\\n" + escaped(names + (k + kPerLine < st.outputs.size() ? "," : ""));
+        }
+    }
+    return "\"" + text + "\\n" + escaped(where(t, st.loc)) + "\"";
 }
+
+// What the shapes, colours and line styles mean, drawn with them: a cluster of sample nodes
+// and edges between points. Its names start with "legend_", which no statement's node has.
+const char* const kLegend =
+    "  subgraph cluster_legend {\n"
+    "    label=\"legend\";\n"
+    "    color=gray50;\n"
+    "    fontsize=9;\n"
+    "    node [fontsize=9];\n"
+    "    legend_statement [label=\"#n OUTPUTS\\nline L: the nth statement of the sequence,\\n"
+    "its outputs and its card\"];\n"
+    "    legend_state [label=\"an integrator or memory block (ZHOLD, DELAY):\\n"
+    "its output is known at the start of a pass\", style=rounded];\n"
+    "    legend_loop [label=\"a statement in an algebraic loop\", color=red, fontcolor=red];\n"
+    "    legend_a1 [shape=point, width=0.05];\n"
+    "    legend_b1 [shape=point, width=0.05];\n"
+    "    legend_a2 [shape=point, width=0.05];\n"
+    "    legend_b2 [shape=point, width=0.05];\n"
+    "    legend_a3 [shape=point, width=0.05];\n"
+    "    legend_b3 [shape=point, width=0.05];\n"
+    "    legend_a1 -> legend_b1 [label=\"NAME: computed above,\\nread below: waits for it\"];\n"
+    "    legend_a2 -> legend_b2 [label=\"NAME: a state or memory output,\\nread below: does not "
+    "wait\", style=dashed];\n"
+    "    legend_a3 -> legend_b3 [label=\"NAME: a link of an\\nalgebraic loop\", color=red, "
+    "fontcolor=red, penwidth=2];\n"
+    "  }\n";
 
 } // namespace
 
@@ -62,6 +99,7 @@ std::string dependency_dot(const pipeline::Translation& t) {
         if (e.loop) attrs += ", color=red, fontcolor=red, penwidth=2";
         out += fmt::format("  n{} -> n{} [{}];\n", e.from + 1, e.to + 1, attrs);
     }
+    if (!g.nodes.empty()) out += kLegend;
     return out + "}\n";
 }
 

@@ -5,6 +5,7 @@
 #include "explain/statement_text.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fmt/format.h>
 
 namespace csmp::explain {
@@ -81,7 +82,6 @@ class Writer {
 
   private:
     const Node& node(int n) const { return g_.nodes[static_cast<std::size_t>(n)]; }
-    std::string name_of(int n) const { return node(n).st->outputs.front(); }
     std::string at(int n) const { return where(t_, node(n).st->loc); }
 
     void statement(int n) {
@@ -93,7 +93,7 @@ class Writer {
         if (!st.outputs_are_states()) {
             std::vector<std::string> by;
             for (int c : nd.consumers)
-                by.push_back(number(c) + " " + name_of(c));
+                by.push_back(number(c) + " " + statement_name(*node(c).st));
             if (by.empty()) by.push_back("nothing");
             out_ += wrapped(kIndent + "needed by ", by);
         }
@@ -236,9 +236,17 @@ class Writer {
                 const std::string why = generated_reason(t_, st, name);
                 if (why.empty()) continue;
                 Row r{name, number(static_cast<int>(n)), where(t_, st.loc), {why}};
-                if (auto it = t_.model.macro_internals.find(name);
-                    it != t_.model.macro_internals.end()) {
-                    r.lines.front() += " called at " + where(t_, it->second.call.loc);
+                const auto internal = t_.model.macro_internals.find(name);
+                if (st.macros.size() > 1) {
+                    // Nested: the same body line serves every call of the outer MACRO, so
+                    // only the whole chain of calls tells this name's expansion apart.
+                    if (internal != t_.model.macro_internals.end())
+                        r.lines.front() += " called at " + where(t_, internal->second.call.loc);
+                    r.lines.front() += ", by the expansion";
+                    const auto chain = chain_lines(st);
+                    r.lines.insert(r.lines.end(), chain.begin(), chain.end());
+                } else if (internal != t_.model.macro_internals.end()) {
+                    r.lines.front() += " called at " + where(t_, internal->second.call.loc);
                 } else if (st.generated && st.call) {
                     r.lines.front() += " inside";
                     r.lines.push_back(card_text(st));
@@ -262,6 +270,28 @@ class Writer {
             for (std::size_t k = 1; k < r.lines.size(); ++k)
                 out_ += under + r.lines[k] + "\n";
         }
+    }
+
+    // The chain of MACRO calls that made `st`, one line per call, outermost first, then the
+    // body card that became `st` and what it became:
+    //   line 22  A=AREA(S2)           calls MACRO AREA
+    //   line 16  Z=TWICE(X)           calls MACRO TWICE
+    //   line 13  Y=2.0*X              gives ZZ1006 = 2.0*S2
+    std::vector<std::string> chain_lines(const sema::Statement& st) const {
+        const auto chain = expansion_chain(t_, st);
+        std::vector<std::array<std::string, 3>> cells;
+        for (const auto& e : chain)
+            cells.push_back({e.where, e.card, "calls MACRO " + e.macro});
+        cells.push_back({where(t_, st.loc), card_text(st), "gives " + statement_text(st)});
+        std::size_t where_w = 0, card_w = 0;
+        for (const auto& c : cells) {
+            where_w = std::max(where_w, c[0].size());
+            card_w = std::max(card_w, c[1].size());
+        }
+        std::vector<std::string> lines;
+        for (const auto& c : cells)
+            lines.push_back(fmt::format("{:<{}}  {:<{}}  {}", c[0], where_w, c[1], card_w, c[2]));
+        return lines;
     }
 
     const pipeline::Translation& t_;

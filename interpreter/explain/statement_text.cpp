@@ -202,4 +202,29 @@ std::string macro_origin(const pipeline::Translation& t, const sema::Statement& 
     return s;
 }
 
+std::string procedural_kind(const sema::Statement& st) {
+    if (!st.procedural) return {};
+    const std::string& block = st.procedural->name;
+    if (block == "NOSORT") return block;
+    std::string card = squeezed(card_text(st));
+    for (char& c : card)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    // Not a PROCEDURE card: the call of a MACRO whose body is PROCEDURAL.
+    if (card.rfind("PROCEDURE", 0) != 0) return "MACRO " + block;
+    // A PROCEDURE card without a call on its right (procedure_header) is named "PROCEDURE".
+    return block == "PROCEDURE" ? block : "PROCEDURE " + block;
+}
+
+std::string statement_name(const sema::Statement& st) {
+    if (!st.procedural) return st.outputs.empty() ? std::string("?") : st.outputs.front();
+    return procedural_kind(st) + " (" + joined(st.outputs, ", ") + ")";
+}
+
+std::vector<Expansion> expansion_chain(const pipeline::Translation& t, const sema::Statement& st) {
+    std::vector<Expansion> chain;
+    for (const auto& call : st.macros)
+        chain.push_back({where(t, call.loc), trim(diag::printable(call.card)), call.name});
+    return chain;
+}
+
 } // namespace csmp::explain

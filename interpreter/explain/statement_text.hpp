@@ -4,6 +4,7 @@
 #include "pipeline/pipeline.hpp"
 
 #include <string>
+#include <vector>
 
 namespace csmp::explain {
 
@@ -29,5 +30,26 @@ std::string generated_reason(const pipeline::Translation& t, const sema::Stateme
 
 // "MACRO CSTR called at line 9" (nested: "..., inside MACRO QUAD called at line 12"), or "".
 std::string macro_origin(const pipeline::Translation& t, const sema::Statement& st);
+
+// What a procedural block is: "PROCEDURE SPLIT" (the card `PROCEDURE P,Q=SPLIT(U,Z)`),
+// "NOSORT", or "MACRO ZLAG" (a call of a MACRO whose body is PROCEDURAL); "" for others.
+std::string procedural_kind(const sema::Statement& st);
+
+// How a list ("needed by #6 ...") names a statement: by its first output, but a procedural
+// block by what it is and every output it computes, since no one output stands for it:
+// "PROCEDURE SPLIT (P, Q)", "NOSORT (ZZ1000, N)", "MACRO ZLAG (NZ5, NZ5Z1, NZ4Z1)".
+std::string statement_name(const sema::Statement& st);
+
+// One step of the chain of MACRO expansions that made a statement: the card of a call (the
+// deck's, or a line of an enclosing MACRO's body) and the MACRO it calls.
+struct Expansion {
+    std::string where; // "line 22"
+    std::string card;  // "A=AREA(S2)"
+    std::string macro; // "AREA"
+};
+
+// The calls `st` was expanded through, outermost (the deck's card) first; empty for a
+// statement no MACRO made.
+std::vector<Expansion> expansion_chain(const pipeline::Translation& t, const sema::Statement& st);
 
 } // namespace csmp::explain

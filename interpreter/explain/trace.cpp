@@ -1,4 +1,6 @@
 #include "explain/trace.hpp"
+#include "explain/statement_text.hpp"
+#include "run/methods.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -35,7 +37,7 @@ bool time_like(const stdlib::Builtin& b) {
 class Recorder {
   public:
     Recorder(const pipeline::Translation& t, const TraceOptions& o, Trace& out)
-        : lm_(t.lowered), o_(o), out_(out) {
+        : lm_(t.lowered), model_(t.model), o_(o), out_(out) {
         for (const auto& name : out.variables)
             slots_.push_back(lm_.slot(name));
         watch_memory();
@@ -47,6 +49,12 @@ class Recorder {
     }
 
     bool observe(const run::PassInfo& info, const double* v) {
+        // The simulator counts a rejected step after the attempt's last pass, so the first
+        // pass of the retry is the first to see the count grow.
+        if (info.rejected > rejected_) {
+            rejected_ = info.rejected;
+            if (out_.rejections_marked) mark_rejected();
+        }
         PassRecord r;
         const bool section =
             info.kind == run::PassKind::Initial || info.kind == run::PassKind::Terminal;
@@ -60,6 +68,7 @@ class Recorder {
                 m.last.assign(v + m.cells, v + m.cells + m.count);
         }
         if (out_.passes.size() >= o_.passes) return false;
+        if (info.kind == run::PassKind::Accepted) step_from_ = info.time;
         // Whole steps: from the first point (not a stage) at or after `from`.
         if (!started_) {
             const bool stage =
@@ -69,6 +78,10 @@ class Recorder {
                 return true;
             started_ = true;
         }
+        // A step's attempt is the passes after the point it starts from (and after its
+        // right-limit pass, which a retry reuses as its stage 1).
+        const bool starts_attempt =
+            info.kind != run::PassKind::Stage && info.kind != run::PassKind::Corrector;
         r.kind = info.kind;
         r.pass = section ? 0 : info.pass;
         r.step = info.step;
@@ -79,12 +92,34 @@ class Recorder {
         for (Slot s : slots_)
             r.values.push_back(v[s]);
         out_.passes.push_back(std::move(r));
+        if (starts_attempt) attempt_start_ = out_.passes.size();
         return out_.passes.size() < o_.passes;
     }
 
   private:
+    // The recorded passes since the attempt began were a rejected step's.
+    void mark_rejected() {
+        for (std::size_t k = attempt_start_; k < out_.passes.size(); ++k)
+            out_.passes[k].rejected = true;
+        if (attempt_start_ < out_.passes.size()) {
+            out_.passes.back().last_of_rejected = true;
+            out_.passes.back().retried_from = step_from_;
+        }
+        attempt_start_ = out_.passes.size();
+    }
+
+    // A statement by its first output; a procedural block by what it is and all its outputs
+    // (statement_name), found by its card's place.
     std::string name_of(std::uint32_t statement) const {
-        return statement < lm_.statements.size() ? lm_.statements[statement].name : "?";
+        if (statement >= lm_.statements.size()) return "?";
+        const auto& info = lm_.statements[statement];
+        for (const auto& sec : model_.sections) {
+            for (const auto& st : sec.statements) {
+                if (st.procedural && st.loc.line == info.loc.line && st.loc.col == info.loc.col)
+                    return "in " + statement_name(st);
+            }
+        }
+        return info.name;
     }
 
     void watch_memory() {
@@ -161,12 +196,16 @@ class Recorder {
     }
 
     const lower::LoweredModel& lm_;
+    const sema::Model& model_;
     const TraceOptions& o_;
     Trace& out_;
     std::vector<Slot> slots_;
     std::vector<MemoryWatch> memory_;
     std::vector<SourceWatch> sources_;
     bool started_ = false;
+    long rejected_ = 0;             // steps rejected so far, as the last pass said
+    std::size_t attempt_start_ = 0; // the first record of the step being attempted
+    double step_from_ = 0;          // TIME of the last accepted point
 };
 
 std::string upper(std::string s) {
@@ -176,7 +215,7 @@ std::string upper(std::string s) {
 }
 
 std::string number(double x) {
-    return fmt::format("{:.6g}", x);
+    return fmt::format("{:.6g}", x + 0.0); // + 0.0: a negative zero reads "0", not "-0"
 }
 
 constexpr std::size_t kTableWidth = 120; // a row's events beyond this go under it
@@ -198,6 +237,57 @@ std::string pass_description(const run::PassInfo& info, const std::string& metho
     return {};
 }
 
+std::string pass_kind_meaning(run::PassKind kind, const std::string& method) {
+    const bool cvode = method == "STIFF" || method == "CVADAMS";
+    const std::string probe = number(run::kLimitProbe);
+    switch (kind) {
+    case run::PassKind::Initial:
+        return "the INITIAL section, once, before the first pass (not a DYNAMIC pass).";
+    case run::PassKind::First:
+        return "TIME 0, KEEP=0: gives the memory blocks their first values and computes what "
+               "the initial conditions need.";
+    case run::PassKind::Accepted:
+        return std::string("KEEP=1, at a point the method accepted (TIME 0, then the end of each "
+                           "step): only its pass prints, is tested by FINISH and may store "
+                           "memory.") +
+               (cvode || method == "MILNE" ? ""
+                                           : " It is stage 1 of the next step: its derivatives "
+                                             "start that step.");
+    case run::PassKind::Stage: {
+        const std::string stage = "KEEP=0: stage n of a Runge-Kutta step from t0 of length h, at "
+                                  "TIME t0 + c_n h with the states of that stage.";
+        const run::Method* m = run::find_method(method);
+        if (m && m->kind == run::StepKind::Fixed)
+            return stage + " A fixed step does not probe switching instants: a stage at one "
+                           "sees the inputs after the switch (STEP is on from TIME = P1).";
+        return stage + " A step that ends on a switching instant runs its last stage " + probe +
+               " h before it, so that it sees the inputs just before the switch (their left "
+               "limit).";
+    }
+    case run::PassKind::Corrector:
+        return "KEEP=0: the evaluation at the point Milne's predictor gives, which the corrector "
+               "uses.";
+    case run::PassKind::Solver:
+        return "KEEP=0: an evaluation CVODE asked for (its steps, Newton iterations and "
+               "Jacobians, and those of steps it rejected: CVODE does not say which).";
+    case run::PassKind::LeftLimit:
+        return "KEEP=0: just before a switching instant a step landed on (" + probe +
+               " of the step before it): the derivatives before the switch.";
+    case run::PassKind::RightLimit:
+        if (cvode)
+            return "KEEP=0: the pass just after a switching instant, at the instant itself after "
+                   "its accepted pass: the sources have switched, so these are the derivatives "
+                   "after the switch (their right limit); CVODE starts again from them when they "
+                   "jumped.";
+        return "KEEP=0: the pass just after a switching instant t0, at TIME t0 + " + probe +
+               " h (h the next step), so that stage 1 of the step from t0 sees the inputs after "
+               "the switch (their right limit) instead of the accepted point's, computed before "
+               "it.";
+    case run::PassKind::Terminal: return "the TERMINAL section, once, after the last pass.";
+    }
+    return {};
+}
+
 Trace trace_run(const pipeline::Translation& t, const TraceOptions& options) {
     Trace out;
     out.file = t.sink.file();
@@ -212,6 +302,7 @@ Trace trace_run(const pipeline::Translation& t, const TraceOptions& options) {
     }
     const run::RunConfig& rc = t.runs.front();
     out.run = rc.number;
+    out.rejections_marked = !rc.method->cvode();
     out.method = std::string(rc.method->name);
     out.delt = rc.timing.delt;
     for (const auto& name : options.variables.empty() ? rc.print : options.variables) {
@@ -270,18 +361,55 @@ std::string wrapped(const std::string& text, std::size_t indent, std::size_t wid
     return out;
 }
 
+// The legend: each kind of evaluation the trace shows, once, in the order of the cycle.
+std::string legend(const Trace& trace) {
+    constexpr run::PassKind kOrder[] = {
+        run::PassKind::Initial,   run::PassKind::First,      run::PassKind::Accepted,
+        run::PassKind::Stage,     run::PassKind::Corrector,  run::PassKind::Solver,
+        run::PassKind::LeftLimit, run::PassKind::RightLimit, run::PassKind::Terminal};
+    constexpr std::size_t kName = 18; // the descriptions start here
+    std::string out;
+    bool rejected = false;
+    for (run::PassKind kind : kOrder) {
+        const PassRecord* seen = nullptr;
+        for (const auto& r : trace.passes) {
+            rejected = rejected || r.rejected;
+            if (r.kind == kind && !seen) seen = &r;
+        }
+        if (!seen) continue;
+        const std::string name =
+            kind == run::PassKind::Stage ? trace.method + " stage n" : seen->what;
+        const std::string text = wrapped(pass_kind_meaning(kind, trace.method), kName + 2, 100);
+        out += fmt::format("  {:<{}}{}", name, kName, text.substr(kName + 2));
+    }
+    if (rejected)
+        out += fmt::format("  {:<{}}{}", "rejected", kName,
+                           wrapped("the passes of a step whose error estimate was above ABSERR + "
+                                   "RELERR*|Y| for some integrator: its results are thrown away "
+                                   "and the step is retried from the same point with half the "
+                                   "length (reusing its stage 1).",
+                                   kName + 2, 100)
+                               .substr(kName + 2));
+    if (!trace.rejections_marked)
+        out += "  (CVODE rejects steps inside its solver: no pass is marked rejected; `csmp run "
+               "--stats` counts them.)\n";
+    return out;
+}
+
 } // namespace
 
 std::string trace_text(const Trace& trace) {
     if (!trace.ok) return "no trace: " + trace.error + "\n";
-    std::string out = fmt::format(
-        "TRACE of {}: run {}, METHOD {}, DELT {}\n"
-        "{} evaluations from TIME {}, each shown after it ran.\n"
-        "KEEP=1 marks an accepted point: only its pass is printed, tested by FINISH and\n"
-        "may store memory. Stage 1 of a step is the accepted pass of the point it starts\n"
-        "from. \"stored\" names the memory blocks whose stored values changed in the pass.\n\n",
-        trace.file, trace.run, trace.method, number(trace.delt), trace.passes.size(),
-        number(trace.from));
+    std::string out =
+        fmt::format("TRACE of {}: run {}, METHOD {}, DELT {}\n"
+                    "{} evaluations from TIME {}, each shown after it ran (its values are those it "
+                    "computed):\n",
+                    trace.file, trace.run, trace.method, number(trace.delt), trace.passes.size(),
+                    number(trace.from));
+    out += legend(trace);
+    out += "\"stored\" names the memory blocks whose stored values changed in the pass; "
+           "\"fired\", \"on\"\nand \"off\" the switching sources that fired or switched in "
+           "it.\n\n";
     std::vector<std::size_t> widths;
     std::string head =
         fmt::format("{:>5}  {:<11} {:<17} {:>4}", "pass", "TIME", "evaluation", "KEEP");
@@ -297,12 +425,20 @@ std::string trace_text(const Trace& trace) {
         for (std::size_t k = 0; k < r.values.size(); ++k)
             line += fmt::format("  {:<{}}", number(r.values[k]), widths[k]);
         // The pass's events after its values when they fit, else on lines of their own.
-        const std::string events = events_of(r);
+        const std::string events =
+            (r.rejected ? std::string("rejected step") +
+                              (r.committed.empty() && r.fired.empty() ? "" : "; ")
+                        : std::string()) +
+            events_of(r);
         const bool beside = line.size() + 2 + events.size() <= kTableWidth;
         if (beside && !events.empty()) line += "  " + events;
         line.erase(line.find_last_not_of(' ') + 1);
         out += line + "\n";
         if (!beside) out += wrapped(events, 8, 100);
+        if (r.last_of_rejected)
+            out += fmt::format("        the step from TIME {} was rejected: it is retried from "
+                               "there with half the length\n",
+                               number(r.retried_from));
     }
     if (trace.cut) out += "(the trace is full: the run was stopped there)\n";
     if (!trace.failure.empty()) out += "the run failed: " + trace.failure + "\n";

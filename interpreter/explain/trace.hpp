@@ -38,6 +38,12 @@ struct PassRecord {
     std::vector<double> values;         // of Trace::variables, after the evaluation
     std::vector<std::string> committed; // memory that changed: "ZHOLD H", "DELAY D", "IMPL Y"
     std::vector<std::string> fired;     // "IMPULS Z1 fired", "STEP X2 on", "PULSE P off"
+    // A pass of a step the method rejected (RKS, MILNE: its error estimate was above the
+    // bounds): its results were thrown away and the step retried from `retried_from` with half
+    // the length. `last_of_rejected` marks the attempt's last pass.
+    bool rejected = false;
+    bool last_of_rejected = false;
+    double retried_from = 0;
 };
 
 struct Trace {
@@ -50,6 +56,9 @@ struct Trace {
     double from = 0;
     std::vector<std::string> variables;
     std::vector<PassRecord> passes;
+    // CVODE (STIFF, CVADAMS) rejects steps inside its solver without telling which of its
+    // evaluations belonged to them: no pass is marked rejected.
+    bool rejections_marked = true;
     bool cut = false;    // the trace is full: the run was stopped there
     std::string failure; // the run failed (a NaN, an unconverged IMPL, ...): the message
 };
@@ -59,5 +68,9 @@ std::string trace_text(const Trace& trace);
 
 // "RKSFX stage 2", "accepted point", ...: what an evaluation is under `method`.
 std::string pass_description(const run::PassInfo& info, const std::string& method);
+
+// What an evaluation of `kind` is and why it runs, under `method`, for the trace's legend
+// (one sentence or two, no line breaks).
+std::string pass_kind_meaning(run::PassKind kind, const std::string& method);
 
 } // namespace csmp::explain

@@ -58,7 +58,7 @@ void Simulator::pass(double time, bool keep, PassKind kind, int stage) {
 }
 
 void Simulator::observe(PassKind kind, double time, bool keep, int stage) {
-    const PassInfo info{kind, stats_.passes, stats_.steps, time, keep, stage};
+    const PassInfo info{kind, stats_.passes, stats_.steps, time, keep, stage, stats_.rejected};
     if (!observer_(info, v_.data())) observer_stop_ = true;
 }
 

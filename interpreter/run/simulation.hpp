@@ -87,6 +87,10 @@ struct PassInfo {
     double time = 0;
     bool keep = false;
     int stage = 0; // Stage: 2, 3, ... (stage 1 of a step is the accepted point's KEEP=1 pass)
+    // Steps rejected so far (Stats::rejected; RKS and MILNE count each when its last pass has
+    // run, CVODE's methods only at the end): a rise means the passes since the last accepted
+    // point (or its right-limit pass) were a rejected attempt.
+    long rejected = 0;
 };
 
 // Called after every evaluation with the slot array (LoweredModel::slots); returning false

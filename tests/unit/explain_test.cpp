@@ -214,7 +214,7 @@ TEST(Explain, DotMarksStateEdgesDashed) {
     EXPECT_EQ(dot.rfind("digraph csmp_sort {\n", 0), 0u);
     EXPECT_TRUE(contains(dot, "subgraph cluster_INITIAL")) << dot;
     EXPECT_TRUE(contains(dot, "[label=\"X1\", style=dashed]")) << dot;
-    EXPECT_FALSE(contains(dot, "color=red")) << dot;
+    EXPECT_FALSE(contains(dot.substr(0, dot.find("subgraph cluster_legend")), "color=red")) << dot;
 }
 
 TEST(Explain, ADeckWithoutStatements) {
