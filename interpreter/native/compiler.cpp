@@ -175,6 +175,8 @@ std::string compiler_failure(const ProcessOutcome& r, const std::string& compile
 }
 
 struct Build {
+    Build(const std::string& c, const CompileBounds& b, const CompileOptions& o)
+        : compiler(c), bounds(b), options(o) {}
     const std::string& compiler;
     const CompileBounds& bounds;
     const CompileOptions& options;
@@ -272,7 +274,7 @@ std::optional<Compiled> compile(lower::LoweredModel& m, const CompileOptions& op
     struct stat st {};
     ::stat(compiler.c_str(), &st);
     h = fnv1a(h, fmt::format("{}:{}:{}:abi{}", compiler, st.st_size, st.st_mtime, kAbiVersion));
-    Build b{compiler, *bounds, options};
+    Build b(compiler, *bounds, options);
     b.key = fmt::format("{:016x}", h);
     b.stamp = fmt::format("csmp-native abi {} key {}", kAbiVersion, b.key);
     b.text = src.text + stamp_definition(b.stamp);
