@@ -8,8 +8,9 @@
 //     switching instant the history is dropped (CVodeReInit): the derivative jumps there;
 //   - FINISH is CVODE's root finding on (variable - limit), so the run ends at the
 //     interpolated crossing, not at the end of the step that passed it.
-// Per-integrator RELERR/ABSERR are CVODE's error weights; DELMAX bounds the step, DELMIN
-// (only when the deck gives it) ends the run when the step must go below it.
+// Per-integrator RELERR/ABSERR, scaled by kCvodeBoundScale, are CVODE's error weights; DELMAX
+// bounds the step, DELMIN (only when the deck gives it) ends the run when the step must go
+// below it.
 #include "run/simulation.hpp"
 
 #include <algorithm>
@@ -17,6 +18,19 @@
 #include <fmt/format.h>
 
 namespace csmp::run {
+
+namespace {
+// CVODE's bound on a state is this share of CSMP's, s*(RELERR_i*|y_i| + ABSERR_i), so that the
+// bounds mean about the accuracy RKS gives at them (docs/semantics.md, "The error bounds under
+// STIFF and CVADAMS"). CVODE holds the RMS of its local error estimate to the bound, with
+// orders up to 5 (BDF) and 12 (Adams): at s = 1 its global error at the default bounds was 20
+// to 200 times RKS's on closed-form decks, and Robertson's kinetics failed. Measured against
+// closed forms and scipy references at s = 1, 0.01, 0.003, 0.001: at 0.003 the exponential
+// decay is at RKS's error (1.2e-6 and 1.5e-6), the oscillator 11 times below it, the stiff
+// kinetics decks far below it and Robertson runs without negative concentrations, for
+// 1.5 to 3 times the steps of s = 1.
+constexpr double kCvodeBoundScale = 0.003;
+} // namespace
 
 class Simulator::CvodeBridge final : public CvodeModel {
   public:
@@ -49,7 +63,8 @@ class Simulator::CvodeBridge final : public CvodeModel {
 
     int weights(const double* y, double* w) override {
         for (std::size_t i = 0; i < s_.m_.states.size(); ++i) {
-            const double bound = s_.relerr_[i] * std::fabs(y[i]) + s_.abserr_[i];
+            const double bound =
+                kCvodeBoundScale * (s_.relerr_[i] * std::fabs(y[i]) + s_.abserr_[i]);
             if (!(bound > 0)) {
                 s_.zero_bound_ = i;
                 return -1;
@@ -165,13 +180,13 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
     }
 }
 
-// A jump in dy_i/dt matters when, over a step h, it moves y_i by more than kJumpShare of the
-// error bound ABSERR_i + RELERR_i*|y_i|; below that CVODE's error test absorbs it.
+// A jump in dy_i/dt matters when, over a step h, it moves y_i by more than kJumpShare of
+// CVODE's error bound s*(ABSERR_i + RELERR_i*|y_i|); below that CVODE's error test absorbs it.
 bool Simulator::derivatives_jump(const std::vector<double>& before,
                                  const std::vector<double>& after, double h) const {
     constexpr double kJumpShare = 1e-3;
     for (std::size_t i = 0; i < before.size(); ++i) {
-        const double bound = abserr_[i] + relerr_[i] * std::fabs(y_[i]);
+        const double bound = kCvodeBoundScale * (abserr_[i] + relerr_[i] * std::fabs(y_[i]));
         const double moved = std::fabs(after[i] - before[i]) * std::fabs(h);
         if (!(moved <= kJumpShare * bound)) return true; // NaN counts as a jump
     }

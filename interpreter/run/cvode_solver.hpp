@@ -2,8 +2,9 @@
 // dense Newton solver; the extension CVADAMS = CVODE Adams-Moulton with fixed-point iteration).
 //
 // The model is seen only through `CvodeModel`: derivatives, FINISH root functions and the
-// error weights w_i = 1/(RELERR_i*|y_i| + ABSERR_i), so CSMP's per-integrator bounds are
-// CVODE's local error test  sqrt(mean((e_i*w_i)^2)) <= 1.
+// error weights w_i = 1/(s*(RELERR_i*|y_i| + ABSERR_i)), so CSMP's per-integrator bounds, scaled
+// by s = kCvodeBoundScale (run/cvode_run.cpp), are CVODE's local error test
+// sqrt(mean((e_i*w_i)^2)) <= 1.
 // One internal step per call (CV_ONE_STEP) never passes the stop time it is given: the run
 // loop sees every accepted step (for its KEEP=1 pass) and lands exactly on output times and
 // switching instants. Builds against SUNDIALS 6.x (Debian 12) and 7.x.
@@ -22,7 +23,8 @@ class CvodeModel {
     virtual int derivatives(double t, const double* y, double* dydt) = 0;
     // FINISH conditions as functions whose zero crossing ends the run.
     virtual int roots(double t, const double* y, double* g) = 0;
-    // w_i = 1 / (RELERR_i*|y_i| + ABSERR_i); < 0 when a weight is not positive.
+    // w_i = 1 / (s*(RELERR_i*|y_i| + ABSERR_i)), s = kCvodeBoundScale (run/cvode_run.cpp);
+    // < 0 when a weight is not positive.
     virtual int weights(const double* y, double* w) = 0;
 };
 

@@ -65,7 +65,7 @@ std::vector<std::string> tutorial_decks() {
 
 TEST(Tutorial, EveryDeckIsCleanAndWithinColumn72) {
     const auto names = tutorial_decks();
-    ASSERT_EQ(names.size(), 5u);
+    ASSERT_EQ(names.size(), 6u);
     for (const auto& name : names) {
         const std::string text = deck(name);
         std::istringstream in(text);
