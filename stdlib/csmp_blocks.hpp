@@ -22,6 +22,11 @@ double pick(const double* a, int n); // C > 0 ? A : B
 double sine(const double* a, int n); // SINE(P1,P2,P3)
 double step_switch(const double* a, const double* cells, double after);
 double impuls_switch(const double* a, const double* cells, double after);
+double delay_max_step(const double* a);
+// Fixed-step timing checks (sample_timing.cpp, registry.hpp FixedStepCheck).
+std::string impuls_fixed_step(const double* a, double delt, double fintim);
+std::string pulse_fixed_step(const double* a, double delt, double fintim);
+std::string delay_fixed_step(const double* a, double delt, double fintim);
 double pulse_switch(const double* a, const double* cells, double after);
 
 // --- function generators (§6.2) -------------------------------------------------------------

@@ -75,12 +75,14 @@ inline double ramp(const double* a, int) {
 }
 
 // Y = IMPULS(P1, P2): an impulse train starting at P1 with period P2 (a single impulse when
-// P2 <= 0): Y = 1 in a KEEP=1 pass, or a pass at TIME 0, whose TIME is within 1e-6*DELT of
-// P1 + k*P2 (decisions.md D3); else 0. Stage passes never see it, so samplers triggered by it
-// fire once per instant whatever the method. Args: P1, P2, TIME, DELT, KEEP.
+// P2 <= 0): Y = 1 in a KEEP=1 pass whose TIME is within 1e-6*DELT of P1 + k*P2, else 0
+// (decisions.md D3, read as "one evaluation point per instant": see docs/semantics.md, "The
+// passes at TIME 0"). Neither stage passes nor the TIME-0 initialisation pass (KEEP=0) see it,
+// so a sampler triggered by it fires exactly once per instant whatever the method, TIME 0
+// included. Args: P1, P2, TIME, DELT, KEEP.
 inline double impuls(const double* a, int) {
     const double p1 = a[0], p2 = a[1], t = a[2], delt = a[3], keep = a[4];
-    if (keep != 1.0 && t != 0.0) return 0.0;
+    if (keep != 1.0) return 0.0;
     const double tol = 1e-6 * delt;
     if (t < p1 - tol) return 0.0;
     if (p2 <= 0.0) return std::fabs(t - p1) <= tol ? 1.0 : 0.0;
@@ -89,8 +91,8 @@ inline double impuls(const double* a, int) {
 }
 
 // Y = ZHOLD(X1, X2): zero-order hold. In a KEEP=1 pass with X1 > 0, X2 is sampled: Y = X2 and
-// X2 is held; in every other pass Y is the value held (so the TIME-0 initialisation pass, where
-// IMPULS also fires, samples nothing). Y(0) = 0 until the first sample.  cells: [held]
+// X2 is held; in every other pass Y is the value held (so the TIME-0 initialisation pass, KEEP=0,
+// samples nothing even when X1 > 0 there). Y(0) = 0 until the first sample.  cells: [held]
 inline double zhold(const double* a, int, double* c, const Pass& p) {
     if (a[0] > 0.0 && p.commit) c[0] = a[1];
     return c[0];

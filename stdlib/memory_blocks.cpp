@@ -39,6 +39,14 @@ int delay_points(const double* a) {
 }
 } // namespace
 
+// Samples are taken at accepted points only, so a variable step longer than P/N would leave
+// the ring with fewer than N samples over P (DELAY(100, 1.0, X) at DELMAX 0.25 holds 4): the
+// step is capped at P/N, which makes N the resolution blocks.md promises. N or P <= 0: no cap.
+double delay_max_step(const double* a) {
+    const double n = a[0], p = a[1];
+    return n > 0.0 && p > 0.0 ? p / n : HUGE_VAL;
+}
+
 double delay_output(const double* a, int, double* c, const Pass&) {
     const double p = a[1], t = a[3]; // args: N, P, X, TIME (the prologue passes X as 0)
     const double target = t - p;

@@ -55,6 +55,14 @@ Builtin switching(Builtin b, NextSwitchFn fn) {
     b.next_switch = fn;
     return b;
 }
+Builtin step_bounding(Builtin b, MaxStepFn fn) {
+    b.max_step = fn;
+    return b;
+}
+Builtin fixed_step_checked(Builtin b, FixedStepCheck fn) {
+    b.fixed_step = fn;
+    return b;
+}
 Builtin dynamic(std::string_view name, int args, const DynamicBlock& block, std::string_view math) {
     return Builtin{name, args, args, kNone, nullptr, &block, math};
 }
@@ -75,10 +83,10 @@ const std::array kTable = {
     // CSMP memory functions (§6.1, §6.4)
     held(memory("ZHOLD", 2, b::zhold_block, "Y=ZHOLD(X1,X2): X2 sampled while X1>0, held otherwise; Y(0)=0")),
     memory("DERIV", 2, b::deriv_block, "Y=DERIV(IC,X): dX/dt over the last accepted step, Y(0)=IC", kTime),
-    memory("DELAY", 3, b::delay_block, "Y=DELAY(N,P,X): X(TIME-P) from N+1 samples; 0 before TIME=P", kTime),
+    fixed_step_checked(step_bounding(memory("DELAY", 3, b::delay_block, "Y=DELAY(N,P,X): X(TIME-P) from N+1 samples; 0 before TIME=P", kTime), b::delay_max_step), b::delay_fixed_step),
     memory("HSTRSS", 4, b::hstrss_block, "Y=HSTRSS(IC,P1,P2,X): backlash: X rising pushes Y up to X-P2, X falling down to X-P1, else Y held; Y(0)=IC"),
     held(memory("RST", 3, b::rst_block, "Y=RST(X1,X2,X3): flip-flop: X1>0: Y=0; else X2>0: Y=1; else X3>0: Y toggles; else Y held; Y(0)=0")),
-    held(switching(memory("PULSE", 2, b::pulse_block, "Y=PULSE(P,X): 1 from a trigger X>0 through T+P (T the last time X>0), else 0", kTime | kDelt), b::pulse_switch)),
+    fixed_step_checked(held(switching(memory("PULSE", 2, b::pulse_block, "Y=PULSE(P,X): 1 from a trigger X>0 through T+P (T the last time X>0), else 0", kTime | kDelt), b::pulse_switch)), b::pulse_fixed_step),
     memory("RNDGEN", 1, b::rndgen_block, "Y=RNDGEN(P): uniform noise on (0,1), seed P (RANDU)", kTime),
     memory("GAUSS", 3, b::gauss_block, "Y=GAUSS(P1,P2,P3): normal noise, seed P1, mean P2, s.d. P3", kTime),
     implicit_loop("IMPL", "Y=IMPL(IC,ERRB,FOFY): the statements from here to FOFY iterated until "
@@ -108,8 +116,8 @@ const std::array kTable = {
     held(switching(pure("STEP", 1, 1, b::step, "Y=STEP(P): 0 for TIME<P, 1 for TIME>=P", kTime), b::step_switch)),
     switching(pure("RAMP", 1, 1, b::ramp, "Y=RAMP(P): 0 for TIME<P, TIME-P for TIME>=P", kTime), b::step_switch),
     switching(pure("SINE", 3, 3, b::sine, "Y=SINE(P1,P2,P3): sin(P2*(TIME-P1)+P3) for TIME>=P1, else 0", kTime), b::step_switch),
-    held(switching(pure("IMPULS", 2, 2, b::impuls, "Y=IMPULS(P1,P2): 1 at TIME=P1+k*P2 in accepted passes, else 0",
-         kTime | kDelt | kKeep), b::impuls_switch)),
+    fixed_step_checked(held(switching(pure("IMPULS", 2, 2, b::impuls, "Y=IMPULS(P1,P2): 1 at TIME=P1+k*P2 in accepted passes, else 0",
+         kTime | kDelt | kKeep), b::impuls_switch)), b::impuls_fixed_step),
 
     // Fortran intrinsics (§6.5)
     pure("ABS", 1, 1, f::abs_, "|X|"),

@@ -15,6 +15,7 @@
 #include "stdlib/inline_blocks.hpp" // Pass
 
 #include <deque>
+#include <string>
 #include <string_view>
 
 namespace csmp::stdlib {
@@ -30,6 +31,16 @@ enum Implicit : unsigned { kNone = 0, kTime = 1u << 0, kDelt = 1u << 1, kKeep = 
 // end of a PULSE), or +infinity. Variable-step methods land exactly on these (decisions.md D3).
 // `args` are the call's explicit arguments; `cells` its memory (memory functions) or nullptr.
 using NextSwitchFn = double (*)(const double* args, const double* cells, double after);
+
+// The longest step a variable-step method may take while this block runs (DELAY: P/N, the
+// spacing its N samples need to span P), or +infinity. `args` are the call's explicit arguments.
+using MaxStepFn = double (*)(const double* args);
+
+// What a fixed step of DELT does to a block's timing, given its explicit arguments (NaN where
+// an argument is computed, not known before the run): "" when it is represented exactly, else a
+// sentence saying what the run will do instead ("IMPULS period 0.03 is not a multiple of DELT
+// 0.004: it fires every 0.06 ..."). csmp check and run print it.
+using FixedStepCheck = std::string (*)(const double* args, double delt, double fintim);
 
 // Several results at once: out[0..outputs-1].
 using MultiFn = void (*)(const double* args, int n, double* out);
@@ -99,10 +110,12 @@ struct Builtin {
     TableFn table = nullptr;               // table functions: first argument names the table
     MultiFn multi = nullptr;               // multi-output functions
     int outputs = 1;
-    bool implicit_loop = false;         // IMPL: the statements up to FOFY are iterated (§7.4)
-    bool native = false;                // registered at run time by a loaded module (--load)
-    NextSwitchFn next_switch = nullptr; // sources with switching instants known ahead
-    bool piecewise_constant = false;    // the value only jumps (ZHOLD, STEP): plotted as steps
+    bool implicit_loop = false;          // IMPL: the statements up to FOFY are iterated (§7.4)
+    bool native = false;                 // registered at run time by a loaded module (--load)
+    NextSwitchFn next_switch = nullptr;  // sources with switching instants known ahead
+    MaxStepFn max_step = nullptr;        // blocks that bound a variable step (DELAY)
+    FixedStepCheck fixed_step = nullptr; // timing a fixed step may not represent (IMPULS, ...)
+    bool piecewise_constant = false;     // the value only jumps (ZHOLD, STEP): plotted as steps
 
     [[nodiscard]] bool is_dynamic() const { return dynamic != nullptr; }
     [[nodiscard]] bool breaks_loops() const { return memory && memory->known_at_start; }

@@ -57,6 +57,10 @@ struct TranslateOptions {
     std::map<std::string, std::string> files;
     bool read_disk = false; // INCLUDE files missing from `files` are read from the disk
     bool fortran = false;   // the deck's own FUNCTIONs even under *CSMP NATIVE (--fortran)
+    // Fixed-step methods land a step on every sampling and switching instant between their
+    // steps (--exact-samples, or the deck's `*CSMP SAMPLES EXACT`): the law as designed rather
+    // than as CSMP's fixed grid ran it (docs/semantics.md, "Sampled data").
+    bool exact_samples = false;
     std::map<std::string, double> set; // NAME=VALUE for every run (names in any case)
     Limits limits;                     // budgets of translation and of every run
     // Compile mode (`csmp run --compile`): the lowered programs are translated to C++,

@@ -41,6 +41,7 @@ pipeline::Options stage_options(const TranslateOptions& o) {
         return std::nullopt;
     };
     p.fortran = o.fortran;
+    p.exact_samples = o.exact_samples;
     for (const auto& [name, value] : o.set)
         p.set[upper(name)] = value;
     p.limits = o.limits;

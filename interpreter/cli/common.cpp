@@ -38,6 +38,7 @@ std::optional<Model> translate(const std::string& path, const Loading& how, int&
     TranslateOptions options;
     options.read_disk = true;
     options.fortran = how.fortran;
+    options.exact_samples = how.exact_samples;
     options.set = how.set;
     options.limits = how.limits;
     options.compile = how.compile;

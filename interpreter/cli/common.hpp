@@ -25,6 +25,7 @@ enum Exit {
 // How decks are translated, from the command line.
 struct Loading {
     bool fortran = false;              // --fortran: the deck's own FUNCTIONs under *CSMP NATIVE
+    bool exact_samples = false;        // --exact-samples: fixed steps land on every sample
     bool show_notes = false;           // `csmp check` prints notes too
     bool quiet = false;                // print no diagnostics (an MPI rank other than 0)
     std::map<std::string, double> set; // --set NAME=VALUE

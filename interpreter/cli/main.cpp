@@ -339,6 +339,9 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         int code = app.exit(e);
+        sub->add_flag("--exact-samples", how.exact_samples,
+                      "fixed-step methods land a step on every IMPULS sample, PULSE end and "
+                      "STEP time between their steps (as the deck's *CSMP SAMPLES EXACT)");
         return code == 0 ? kOk : kUsage;
     }
     for (const auto& m : modules) {

@@ -5,6 +5,7 @@
 #include "sema/user_blocks.hpp"
 
 #include "stdlib/csmp_blocks.hpp"
+#include <algorithm>
 #include <optional>
 #include <tuple>
 
@@ -197,8 +198,11 @@ class Lowerer {
             return std::move(out_);
         }
         out_.initial_values.assign(out_.slot_count, 0.0);
-        for (const auto& [bits, slot] : constants_)
+        for (const auto& [bits, slot] : constants_) {
             out_.initial_values[slot] = bit_cast<double>(bits);
+            out_.constants.push_back(slot);
+        }
+        std::sort(out_.constants.begin(), out_.constants.end());
         return std::move(out_);
     }
 
@@ -344,7 +348,9 @@ class Lowerer {
     }
     Slot fresh_unnamed() { return static_cast<Slot>(out_.slot_count++); }
     void add_switch(SwitchSite s) {
-        if (in_dynamic_) out_.switches.push_back(std::move(s));
+        if (!in_dynamic_) return;
+        if (s.cap) out_.step_caps.push_back(s);
+        if (s.fn) out_.switches.push_back(std::move(s));
     }
     Slot fresh(const std::string& name) {
         Slot s = static_cast<Slot>(out_.slot_count++);
@@ -1365,7 +1371,7 @@ Slot StatementLowerer::element_index(const std::string& name,
 // by later statements) and tells the run where to find them.
 void StatementLowerer::record_switch(const stdlib::Builtin& b, const std::vector<Slot>& list,
                                      Slot cells) {
-    SwitchSite site{b.next_switch, {}, cells, &b, origin_};
+    SwitchSite site{b.next_switch, b.max_step, {}, cells, &b, origin_};
     for (std::size_t k = 0; k < static_cast<std::size_t>(b.max_args) && k < list.size(); ++k) {
         Slot s = list[k];
         if (s & kTempFlag) {
@@ -1391,7 +1397,7 @@ Slot StatementLowerer::memory_call(const ast::Call& c, const stdlib::Builtin& b,
         if (b.implicit & stdlib::kKeep) list.push_back(kKeepSlot);
     } else {
         list = call_args(c, b);
-        if (b.next_switch) record_switch(b, list, cells);
+        if (b.next_switch || b.max_step) record_switch(b, list, cells);
     }
     const auto n = static_cast<std::uint8_t>(list.size());
     list.push_back(cells);

@@ -30,7 +30,8 @@ struct StateInfo {
 // A source with switching instants (STEP, IMPULS, PULSE, ...): its arguments live in stable
 // slots so the run can ask, between steps, when it switches next.
 struct SwitchSite {
-    stdlib::NextSwitchFn fn = nullptr;
+    stdlib::NextSwitchFn fn = nullptr; // its next switching instant (LoweredModel::switches)
+    stdlib::MaxStepFn cap = nullptr;   // the step it allows (LoweredModel::step_caps)
     std::vector<Slot> args;
     Slot cells = ~0u; // memory functions (PULSE): their cells; else ~0u
     // Which source, in which statement (index into LoweredModel::statements): `csmp trace`
@@ -48,11 +49,13 @@ struct StatementInfo {
 struct LoweredModel {
     std::unordered_map<std::string, Slot> slots; // every model name
     std::vector<double> initial_values;          // slot values before data is applied (constants)
+    std::vector<Slot> constants;                 // the slots of numbers written in the deck, sorted
     std::size_t slot_count = 0;
     Program initial, ic, dynamic, terminal;
     Program prologue; // runs before DYNAMIC each pass: outputs of loop-breaking memory blocks
     std::map<std::string, std::uint32_t> table_ids; // FUNCTION tables the program reads
     std::vector<SwitchSite> switches;               // in DYNAMIC
+    std::vector<SwitchSite> step_caps;              // in DYNAMIC: blocks that bound the step
     std::vector<Function> functions;                // the deck's FORTRAN FUNCTIONs
     std::map<std::string, std::uint32_t> function_ids;
 

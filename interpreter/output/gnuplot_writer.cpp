@@ -44,7 +44,7 @@ std::string file_name(const std::string& path) {
 void append_number(std::string& out, double v) {
 #if defined(__cpp_lib_to_chars)
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0); // "0", never "-0"
     out.append(buf, r.ptr);
 #else
     out += exact(v);

@@ -49,6 +49,9 @@ std::string csmp_dformat(double v) {
 }
 
 std::string exact(double v) {
+    // A negative zero (QNTZR(0.01, 0), -X at X=0) is written as 0: it compares equal to 0 and
+    // reads back equal, and "-0" in a table only misleads.
+    v += 0.0;
 #if defined(__cpp_lib_to_chars)
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, v);

@@ -16,7 +16,8 @@ std::string csmp_time(double t);
 // D-format of the TIMER header (1.5625D-02).
 std::string csmp_dformat(double v);
 
-// Shortest text that reads back as exactly `v` (std::to_chars), for CSV and TSV files.
+// Shortest text that reads back as exactly `v` (std::to_chars), for CSV and TSV files; a
+// negative zero is written "0".
 std::string exact(double v);
 
 } // namespace csmp::output

@@ -35,6 +35,8 @@ struct Translation {
     std::vector<fortran::Subprogram> functions; // FORTRAN FUNCTIONs after STOP
     diag::Limits limits;                        // the budgets it was translated under
     std::map<std::string, double> set;          // the overrides it was translated with
+    // Fixed steps land on every switching instant: --exact-samples or `*CSMP SAMPLES EXACT`.
+    bool exact_samples = false;
     // Compile mode: the library the programs' native code lives in (after `lowered`, so it is
     // unloaded first).
     std::optional<native::Compiled> native;
@@ -47,6 +49,7 @@ struct Translation {
 struct Options {
     cards::FileReader read; // INCLUDE files (default: none can be read)
     bool fortran = false;   // --fortran: the deck's own FUNCTIONs even under *CSMP NATIVE
+    bool exact_samples = false; // --exact-samples (TranslateOptions::exact_samples)
     std::map<std::string, double> set; // --set NAME=VALUE for every run (upper-case names)
     diag::Limits limits;               // budgets of translation and of every run
     // Compile mode (--compile): the lowered programs compiled to native code; when that

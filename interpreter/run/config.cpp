@@ -246,6 +246,7 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             rc.title = acc.title;
             rc.finish = acc.finish;
             rc.locate_finish = acc.locate_finish;
+            rc.exact_samples = model.exact_samples;
             rc.relerr = acc.relerr;
             rc.abserr = acc.abserr;
             rc.tables = acc.tables;

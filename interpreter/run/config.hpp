@@ -34,6 +34,7 @@ struct RunConfig {
     std::string title;
     std::vector<FinishTest> finish;
     bool locate_finish = false; // FINISH ..., LOCATE: the run ends at the located crossing
+    bool exact_samples = false; // sema::Model::exact_samples: fixed steps land on every instant
     std::map<std::string, double> relerr, abserr;
     std::string family; // "K=0.5" when this run is one value of a multi-valued PARAMETER
     std::map<std::string, sema::FunctionTable> tables; // FUNCTION tables in force

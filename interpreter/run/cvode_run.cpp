@@ -91,7 +91,7 @@ void Simulator::run_without_states(const RunConfig& rc, const std::vector<output
     double time = 0.0;
     while (time < t.fintim) {
         const double tick = clock.time(next_tick);
-        const double target = std::min(tick, next_switch(time + kLandingTolerance * t.delmax));
+        const double target = std::min(tick, next_event(time, tick, t.delmax));
         const double step = std::min(target - time, t.delmax);
         const bool at_tick = time + step >= tick;
         time = at_tick ? tick : time + step;
@@ -114,8 +114,10 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
                                                              : CvodeSolver::Kind::Adams,
                        m_.states.size(), bridge);
     read_states(y_);
+    // DELAY's P/N caps CVODE's steps as it does RKS's (its value at TIME 0: CVODE takes one
+    // maximum for the run).
     if (auto why = solver.start(0.0, y_.data(), static_cast<int>(finish_.size()), t.delmin,
-                                t.delmax, t.first_step);
+                                step_cap(t.delmax), t.first_step);
         !why.empty()) {
         const auto& st = m_.statements[m_.states.front().statement];
         out.failure = Failure{st.loc, st.card, why};
@@ -136,7 +138,7 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
     double time = 0.0;
     while (time < t.fintim) {
         const double tick = clock.time(next_tick);
-        const double event = next_switch(time + kLandingTolerance * t.delmax);
+        const double event = next_event(time, tick, t.delmax);
         const double target = std::min(tick, event);
         const bool to_switch = event <= target;
         left_limit_ = to_switch ? target : HUGE_VAL;

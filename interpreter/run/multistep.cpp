@@ -73,10 +73,10 @@ void Simulator::run_milne(const RunConfig& rc, const std::vector<output::Writer*
         const double print_time = clock.time(next_print); // the next output tick
         // Equal steps up to the next print time or switching instant (a switch also restarts
         // the history: the derivative jumps there).
-        const double event = next_switch(time + kLandingTolerance * t.delmax);
+        const double event = next_event(time, print_time, t.delmax);
         const double target = std::min(print_time, event);
         const double remaining = target - time;
-        const double pieces = std::max(1.0, std::ceil(remaining / h - 1e-9));
+        const double pieces = std::max(1.0, std::ceil(remaining / step_cap(h) - 1e-9));
         const double step = remaining / pieces;
         if (std::fabs(step - history_step) > 1e-12 * step) {
             history_step = step; // a new step: start again from the current point

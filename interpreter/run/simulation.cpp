@@ -316,10 +316,12 @@ bool Simulator::runtime_fault(double time, Outcome& out) {
 
 void Simulator::emit(double time, output::RowKind row,
                      const std::vector<output::Writer*>& writers) {
+    // + 0.0 turns a negative zero (-X at X = 0, QNTZR(0.01, 0)) into 0, so every writer, the
+    // Python frames and the MAT file alike, says 0 where the CSV does (output::exact).
     for (std::size_t i = 0; i < print_.size(); ++i)
-        row_[i] = v_[print_[i]];
+        row_[i] = v_[print_[i]] + 0.0;
     for (std::size_t i = 0; i < record_.size(); ++i)
-        row_[print_.size() + i] = v_[record_[i]];
+        row_[print_.size() + i] = v_[record_[i]] + 0.0;
     if (!row.printed && !row.output) { // an accepted step between output rows: for --plot
         output::send_step(writers, time, row_);
         return;
@@ -358,6 +360,18 @@ double Simulator::next_switch(double after) const {
         best = std::min(best, s.fn(args, cells, after));
     }
     return best;
+}
+
+double Simulator::step_cap(double delmax) const {
+    double cap = delmax;
+    double args[8];
+    for (const auto& s : m_.step_caps) {
+        const std::size_t n = std::min<std::size_t>(s.args.size(), 8);
+        for (std::size_t k = 0; k < n; ++k)
+            args[k] = v_[s.args[k]];
+        cap = std::min(cap, s.cap(args));
+    }
+    return cap;
 }
 
 void Simulator::rk_stages(const Tableau& tab, double t0, double h,
@@ -481,12 +495,27 @@ void Simulator::run_fixed(const RunConfig& rc, const std::vector<output::Writer*
     const OutputClock clock(t);
     const FixedGrid grid(t, clock);
     for (long n = 1; n <= grid.steps; ++n) {
+        double time = grid.time(n);
+        // --exact-samples: a switching instant strictly between two steps gets a step of its
+        // own, ending on it (an accepted point, not a row: IMPULS fires, ZHOLD samples there);
+        // the step after it ends on the grid again. Instants on the grid (or within
+        // kSameInstant of it) change nothing, so a deck whose timing fits DELT runs as without.
+        while (rc.exact_samples) {
+            const double t0 = v_[lower::kTimeSlot];
+            const double event = next_event(t0, time, t.delt);
+            if (!(event < time)) break;
+            remember_point();
+            read_states(y0_);
+            rk_stages(*rc.method->tableau, t0, event - t0, k_);
+            accept_step(event, event - t0);
+            if (!keep_going(event, {false, false}, w, out, end)) return;
+        }
         const double t0 = v_[lower::kTimeSlot];
+        const double h = rc.exact_samples ? time - t0 : t.delt;
         remember_point();
         read_states(y0_);
-        rk_stages(*rc.method->tableau, t0, t.delt, k_);
-        double time = grid.time(n);
-        accept_step(time, t.delt);
+        rk_stages(*rc.method->tableau, t0, h, k_);
+        accept_step(time, h);
         if (locate_finish_ && finish_met())
             time = locate_crossing(*rc.method->tableau, t0, time, t.delmin);
         if (!keep_going(time, grid.row(n), w, out, end)) return;
@@ -509,9 +538,9 @@ void Simulator::run_variable(const RunConfig& rc, const std::vector<output::Writ
     while (time < t.fintim) {
         const double print_time = clock.time(next_print);
         // The step ends on the next output time or switching instant, whichever comes first.
-        const double event = next_switch(time + kLandingTolerance * t.delmax);
+        const double event = next_event(time, print_time, t.delmax);
         const double target = std::min(print_time, event);
-        double step = std::min(h, t.delmax);
+        double step = std::min(h, step_cap(t.delmax));
         bool lands = false;
         if (time + step >= target - kLandingTolerance * step) {
             step = target - time;

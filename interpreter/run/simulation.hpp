@@ -35,6 +35,15 @@ constexpr double kLandingTolerance = 1e-9;
 // Left and right limits at a switching instant are probed this fraction of a step away:
 // beyond the 1e-6*DELT that sources allow TIME.
 constexpr double kLimitProbe = 1e-5;
+// Two instants this close, relative to their size, are one: a PULSE that ends at 0.2+0.1 =
+// 0.30000000000000004 ends at the print time 0.3 (a few ulps; far below any step, DELMIN is
+// FINTIM*1e-7).
+constexpr double kSameInstant = 1e-12;
+[[nodiscard]] inline bool same_instant(double a, double b) {
+    // (No switch to come is +infinity: it is no instant, and the same as no tick.)
+    return a == b || (std::isfinite(a) && std::isfinite(b) &&
+                      std::fabs(a - b) <= kSameInstant * std::fmax(std::fabs(a), std::fabs(b)));
+}
 
 } // namespace csmp::run
 #include <vector>
@@ -168,6 +177,17 @@ class Simulator {
     void embedded_error(const Tableau& tab, double h);
     // The next switching instant of any source after `after` (+infinity when none).
     [[nodiscard]] double next_switch(double after) const;
+    // The next switching instant after `time` (those within kLandingTolerance*`spacing` of it
+    // are behind us), or `tick` itself when the instant is the same instant as `tick`: a step
+    // that lands on the tick then lands on the switch too (its limits probed), instead of
+    // stepping across a jump one ulp away.
+    [[nodiscard]] double next_event(double time, double tick, double spacing) const {
+        const double event = next_switch(time + kLandingTolerance * spacing);
+        return same_instant(event, tick) ? tick : event;
+    }
+    // The longest step the model's blocks allow now (DELAY: P/N, so that its N samples span
+    // P), no longer than `delmax`.
+    [[nodiscard]] double step_cap(double delmax) const;
     bool check_finite(double time, Outcome& out) const;
     bool finish_reached();
     // A note: the run ended at TIME `time`, past the crossing of `f` (run/finish.cpp).

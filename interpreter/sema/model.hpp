@@ -179,6 +179,9 @@ struct Model {
     // A budget of diag::Limits was spent while building (macros, arrays): the model is cut
     // short, so later stages would only report the consequences; translation stops here.
     bool over_budget = false;
+    // `*CSMP SAMPLES EXACT` or --exact-samples: fixed steps land on every switching instant
+    // (RunConfig::exact_samples; docs/semantics.md, "Sampled data").
+    bool exact_samples = false;
 
     Section& section(SectionKind k) { return sections[static_cast<std::size_t>(k)]; }
     [[nodiscard]] const Section& section(SectionKind k) const {

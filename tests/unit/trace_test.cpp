@@ -113,7 +113,7 @@ TEST(Trace, AZholdCommitsOnlyInKeepPassesAtSampleTimes) {
             commits.push_back(r.time);
         }
         if (has(r.fired, "IMPULS H fired")) {
-            EXPECT_TRUE(r.keep || r.time == 0.0) << r.what << " at TIME " << r.time;
+            EXPECT_TRUE(r.keep) << r.what << " at TIME " << r.time;
             impulses.push_back(r.time);
         }
     }
@@ -121,8 +121,11 @@ TEST(Trace, AZholdCommitsOnlyInKeepPassesAtSampleTimes) {
     ASSERT_EQ(commits.size(), 6u);
     for (std::size_t k = 0; k < commits.size(); ++k)
         EXPECT_NEAR(commits[k], 0.2 * static_cast<double>(k), 1e-12);
-    // IMPULS is 1 in both TIME-0 passes (D3), then at every sample time.
-    EXPECT_EQ(impulses.size(), 7u);
+    // IMPULS is 1 once per instant: in the KEEP=1 pass at TIME 0 (not the initialisation
+    // pass before it; docs/semantics.md, "Sampled data"), then at every sample time.
+    ASSERT_EQ(impulses.size(), 6u);
+    for (std::size_t k = 0; k < impulses.size(); ++k)
+        EXPECT_NEAR(impulses[k], 0.2 * static_cast<double>(k), 1e-12);
 }
 
 // STEP(0.25) switches in the first pass whose TIME reaches 0.25: stage 2 of the step from 0.2.
