@@ -4,6 +4,7 @@
 #include "api/csmp.hpp"
 #include "api/explain.hpp"
 #include "cli/common.hpp"
+#include "cli/output_checks.hpp"
 #include "cli/sweep_command.hpp"
 #include "io/files.hpp"
 #include "output/number_format.hpp"
@@ -53,10 +54,15 @@ std::string stats_line(const csmp::RunData& r) {
                        r.number, r.method, r.steps, r.rejected, r.passes, r.milliseconds, solver);
 }
 
-int run_command(const std::string& path, const Loading& how, const RunFiles& files) {
+int run_command(const std::string& path, const Loading& how, const RunFiles& files,
+                ResultPaths paths) {
     int code = kOk;
     auto model = load(path, how, code);
     if (!model) return code;
+    const std::string prepar_default = std::filesystem::path(path).stem().string() + ".prepar.csv";
+    // The INCLUDEd files and PREPAR's default data set are known now.
+    paths.add_translated(*model, files.prepar.empty() ? prepar_default : "");
+    if (int refused = refuse_clashes(paths); refused != kOk) return refused;
 
     csmp::RunOptions options;
     options.listing_text = false;
@@ -68,7 +74,7 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
     options.mat_file = files.mat;
     options.plot_dir = files.plot_dir;
     options.prepar_file = files.prepar;
-    options.prepar_default = std::filesystem::path(path).stem().string() + ".prepar.csv";
+    options.prepar_default = prepar_default;
     if (isatty(fileno(stderr))) options.progress_tty = stderr;
     options.cancel = &g_stop;
     options.loop_budget = how.limits.loop_instructions;
@@ -333,17 +339,37 @@ int main(int argc, char** argv) {
         sub->add_flag("--fortran", how.fortran,
                       "run the deck's own FORTRAN FUNCTIONs where a *CSMP NATIVE card asks for "
                       "native ones");
+        sub->add_flag("--exact-samples", how.exact_samples,
+                      "fixed-step methods land a step on every IMPULS sample, PULSE end and "
+                      "STEP time between their steps (as the deck's *CSMP SAMPLES EXACT)");
     }
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         int code = app.exit(e);
-        sub->add_flag("--exact-samples", how.exact_samples,
-                      "fixed-step methods land a step on every IMPULS sample, PULSE end and "
-                      "STEP time between their steps (as the deck's *CSMP SAMPLES EXACT)");
         return code == 0 ? kOk : kUsage;
     }
+    // No result may replace the deck, a module or another result: checked before a module
+    // is loaded or a deck translated (compile mode would compile it first).
+    ResultPaths paths;
+    if (*run || *sweep) {
+        paths.inputs.push_back({"the deck", *run ? deck : sweep_args.deck});
+        for (const auto& m : modules)
+            paths.inputs.push_back({"the --load module", m});
+    }
+    if (*run) {
+        paths.outputs = {{"--csv", files.csv},
+                         {"--tsv", files.tsv},
+                         {"--mat", files.mat},
+                         {"--prepar", files.prepar}};
+        paths.plot_dir = files.plot_dir;
+    }
+    if (*sweep)
+        paths.outputs = {{"--csv", sweep_args.csv},
+                         {"--summary", sweep_args.summary},
+                         {"--mat", sweep_args.mat}};
+    if (int refused = refuse_clashes(paths); refused != kOk) return refused;
     for (const auto& m : modules) {
         if (auto why = csmp::load_native_module(m); !why.empty()) {
             std::fprintf(stderr, "csmp: error: cannot load module '%s': %s\n", m.c_str(),
@@ -370,8 +396,8 @@ int main(int argc, char** argv) {
         how.set[name] = value;
     }
     install_signal_handlers();
-    if (*run) return run_command(deck, how, files);
-    if (*sweep) return csmp::cli::sweep_command(sweep_args, how);
+    if (*run) return run_command(deck, how, files, paths);
+    if (*sweep) return csmp::cli::sweep_command(sweep_args, how, paths);
     if (*merge) return csmp::cli::merge_command(merge_output, merge_inputs);
 
     how.show_notes = static_cast<bool>(*check);

@@ -95,7 +95,7 @@ class Report {
 
 } // namespace
 
-int sweep_command(const SweepArgs& args, Loading how) {
+int sweep_command(const SweepArgs& args, Loading how, ResultPaths paths) {
     sweep::Spec spec;
     for (const auto& text : args.axes) {
         sweep::Axis a;
@@ -144,6 +144,8 @@ int sweep_command(const SweepArgs& args, Loading how) {
     int code = kOk;
     auto model = load(args.deck, how, code);
     if (!model) return finish(code);
+    paths.add_translated(*model); // its INCLUDEd files
+    if (int refused = refuse_clashes(paths, !root); refused != kOk) return finish(refused);
     {
         const auto errors = sweep::refusal(*model, plan);
         if (!errors.empty()) {
@@ -229,6 +231,11 @@ int sweep_command(const SweepArgs& args, Loading how) {
 }
 
 int merge_command(const std::string& output, const std::vector<std::string>& inputs) {
+    ResultPaths paths;
+    for (const auto& in : inputs)
+        paths.inputs.push_back({"the shard", in});
+    paths.outputs.push_back({"--output", output});
+    if (int refused = refuse_clashes(paths); refused != kOk) return refused;
     bool io_error = false;
     if (auto why = sweep::merge_files(inputs, output, io_error); !why.empty()) {
         std::fprintf(stderr, "csmp: error: merge: %s\n", why.c_str());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli/common.hpp"
+#include "cli/output_checks.hpp"
 
 #include <cstdint>
 #include <string>
@@ -25,7 +26,10 @@ struct SweepArgs {
     std::size_t max_cases = 1000000;
 };
 
-int sweep_command(const SweepArgs& args, Loading how);
+// `paths`: the deck, modules and result files (checked again once the deck's INCLUDEs are
+// known).
+int sweep_command(const SweepArgs& args, Loading how, ResultPaths paths);
+// The output may not be one of the inputs (exit 64, nothing written).
 int merge_command(const std::string& output, const std::vector<std::string>& inputs);
 
 } // namespace csmp::cli

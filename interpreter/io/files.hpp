@@ -42,9 +42,15 @@ class StringOutput final : public Output {
 // A result file written under a temporary name beside its target and renamed onto it by
 // commit(), so the target is either absent or whole: never a row cut in half by a full disk,
 // a kill or an interrupt. Every write is checked; the first failure is kept (error()) and
-// later writes do nothing. Destroyed without commit(), the temporary is removed. A target
-// that exists but is not a plain regular file (a device, a FIFO, a symbolic link such as
-// /dev/stdout) is written in place instead: temporary() is then empty.
+// later writes do nothing. Destroyed without commit(), the temporary is removed.
+// An existing target ends as `>` would leave it (docs/semantics.md, "Result files"):
+//  - one the user may not write (read-only) is refused: open() fails, nothing is replaced;
+//  - the new file keeps the old one's permission bits, owner and group;
+//  - a target that is not a plain regular file (a device, a FIFO, a symbolic link such as
+//    /dev/stdout), has more than one name (hard links), whose owner cannot be kept (a file
+//    of another user's) or whose folder the user may not write is written in place instead,
+//    through `>`'s open: every name sees the new text, and a failure partway leaves a
+//    partial file. temporary() is then empty.
 class AtomicFile final : public Output {
   public:
     explicit AtomicFile(std::string target);
@@ -68,7 +74,8 @@ class AtomicFile final : public Output {
     [[nodiscard]] std::FILE* stream() const { return file_; }
 
   private:
-    void fail(const std::string& what, int err);
+    bool open_in_place(bool create);
+    void fail(const std::string& what, int err, const std::string& why = "");
     std::string target_, temp_;
     std::FILE* file_ = nullptr;
     std::string error_;
