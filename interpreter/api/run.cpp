@@ -171,11 +171,9 @@ bool open_files(const std::vector<run::RunConfig>& runs, const std::vector<std::
     return true;
 }
 
-} // namespace
-
-Result Model::run(const RunOptions& o) const {
+// Model::run's work; Model::run is the boundary that no exception crosses.
+Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
     Result r;
-    const pipeline::Translation& t = *t_;
     if (!t.ok) {
         r.status = RunStatus::ModelError;
         r.exit_code = 65;
@@ -260,7 +258,18 @@ Result Model::run(const RunOptions& o) const {
         }
         const auto started = std::chrono::steady_clock::now();
         const std::size_t recorded_before = r.runs.size();
-        auto outcome = sim.run(rc, writers);
+        // An exception escaping a run (a bug) fails that run as an internal error (exit 70);
+        // the writers are still closed below, so the output so far is kept, as for any failure.
+        run::Outcome outcome;
+        try {
+            outcome = sim.run(rc, writers);
+        } catch (const std::exception& e) {
+            fail(r, RunStatus::Failed, 70,
+                 "run " + std::to_string(rc.number) + ": internal error: " + e.what() +
+                     " (please report)");
+            r.failure = r.messages.back();
+            break;
+        }
         const std::chrono::duration<double, std::milli> ms =
             std::chrono::steady_clock::now() - started;
         if (r.runs.size() > recorded_before) {
@@ -332,6 +341,21 @@ Result Model::run(const RunOptions& o) const {
     }
     if (csv_text) r.csv = csv_text->text();
     return r;
+}
+
+} // namespace
+
+// Outside a run (writers, planning): the same internal error, exit 70, what was kept unknown.
+Result Model::run(const RunOptions& o) const {
+    try {
+        return run_translation(*t_, o);
+    } catch (const std::exception& e) {
+        Result r;
+        fail(r, RunStatus::Failed, 70,
+             std::string("internal error: ") + e.what() + " (please report)");
+        r.failure = r.messages.back();
+        return r;
+    }
 }
 
 } // namespace csmp

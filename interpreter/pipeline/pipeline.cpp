@@ -45,19 +45,25 @@ void apply_native_directives(Translation& t, const std::vector<cards::Directive>
 }
 } // namespace
 
-std::unique_ptr<Translation> translate(const std::string& source, const std::string& file,
-                                       const Options& options) {
-    auto t = std::make_unique<Translation>(file, options.limits.diagnostics);
+namespace {
+// The stages, in order; `stage` names the one under way, for the internal-error diagnostic.
+void run_stages(Translation* t, const std::string& source, const std::string& file,
+                const Options& options, const char*& stage) {
+    stage = "reading the cards";
     t->limits = options.limits;
     t->set = options.set;
     const auto expanded =
         cards::expand_includes(source, file, options.read, t->sink, options.limits.included_cards);
     t->deck = cards::read_cards(expanded.text, file, t->sink);
+    stage = "parsing the statements";
     auto cards = parse::parse_cards(t->deck, t->sink);
+    stage = "reading the FORTRAN subprograms";
     t->functions = fortran::read_subprograms(t->deck, t->sink);
     fortran::check_subprograms(t->functions, t->sink);
+    stage = "the *CSMP directives";
     apply_native_directives(*t, expanded.directives, options);
 
+    stage = "building the model";
     sema::DeckSubprograms subs;
     for (const auto& f : t->functions) {
         if (f.subroutine)
@@ -68,17 +74,21 @@ std::unique_ptr<Translation> translate(const std::string& source, const std::str
     t->model = sema::build_model(t->deck, cards, options.limits, subs, t->sink);
 
     t->model.unparsed_cards = t->deck.statements.size() - cards.size();
-    if (t->model.over_budget) return t;
+    if (t->model.over_budget) return;
 
     // Name checks and the sort still run after parse errors, so one run reports every problem
     // of the deck; lowering and run planning need a clean model.
+    stage = "checking and sorting the model";
     t->sorted = sema::check_model(t->model, t->symbols, t->sink);
+    stage = "planning the runs";
     t->runs = run::plan_runs(t->model, t->sink, options.set,
                              options.limits); // reported even after others
-    if (t->sink.has_errors()) return t;
+    if (t->sink.has_errors()) return;
+    stage = "lowering the model";
     t->lowered =
         lower::lower_model(t->model, t->sorted, t->symbols, t->sink, &t->functions, options.limits);
     t->ok = !t->sink.has_errors();
+    stage = "compile mode";
     if (t->ok && options.compile) {
         std::string why;
         t->native = native::compile(t->lowered, options.compile_options, why);
@@ -86,6 +96,27 @@ std::unique_ptr<Translation> translate(const std::string& source, const std::str
         for (const auto& note : t->native ? t->native->notes : std::vector<std::string>{})
             t->sink.warning({}, "compile mode: " + note);
     }
+}
+} // namespace
+
+// Model::translate promises a diagnostic, never an exception, for any deck: whatever escapes a
+// stage (a bug; the fuzzer found one in the array integrator) becomes an error naming the stage,
+// and the translation fails (exit 65) instead of aborting the CLI, the Python module or the page.
+std::unique_ptr<Translation> translate(const std::string& source, const std::string& file,
+                                       const Options& options) {
+    auto t = std::make_unique<Translation>(file, options.limits.diagnostics);
+    const char* stage = "translation";
+    std::string what;
+    try {
+        run_stages(t.get(), source, file, options, stage);
+        return t;
+    } catch (const std::exception& e) {
+        what = e.what();
+    } catch (...) {
+        what = "an unknown exception";
+    }
+    t->ok = false;
+    t->sink.error({}, "internal error: " + what + ", while " + stage + " (please report)");
     return t;
 }
 

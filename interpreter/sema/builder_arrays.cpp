@@ -123,9 +123,21 @@ bool ModelBuilder::is_array(const std::string& n) const {
 // (so Y, IC and X may have different shapes of N elements, as Fortran's storage association).
 void ModelBuilder::array_integrator(const ast::Card& c, const ast::Assignment& a,
                                     const ast::Call& call) {
+    // Y names an array, but this card need not be a well-formed array integrator: Y may have
+    // been declared by another card (C=INTGRL(IC,X,5) then C=INTGRL(IC,Y,0)). declare_arrays
+    // reported this card's fault (bad N, IC or X not a name, a size that disagrees, an array
+    // over the budget); here the card is only dropped, so nothing looks up an undeclared array.
+    const ast::Name* ic_name = as_single_name(call.args[0]);
+    const ast::Name* x_name = as_single_name(call.args[1]);
+    const ast::Number* count = as_single_number(call.args[2]);
+    if (!ic_name || !x_name || !count || a.targets.size() != 1) return;
     const std::string y = a.targets.front().id;
-    const std::string ic = as_single_name(call.args[0])->id;
-    const std::string x = as_single_name(call.args[1])->id;
+    const std::string ic = ic_name->id;
+    const std::string x = x_name->id;
+    for (const auto* name : {&y, &ic, &x}) {
+        auto it = model_.arrays.find(*name);
+        if (it == model_.arrays.end() || it->second.size != count->value) return;
+    }
     const int n = model_.arrays.at(y).size;
     for (int k = 1; k <= n; ++k) {
         ast::Assignment e;

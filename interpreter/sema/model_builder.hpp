@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
@@ -40,12 +41,22 @@ class ModelBuilder {
     }
 
     // The cards' expressions are moved into the model (no copy of each tree).
+    // An exception escaping a card (a bug) is reported at that card as an internal error, and
+    // translation stops after the model (over_budget): the builder's state is not trusted after.
     Model build(std::vector<ast::Card>& cards) {
-        reserve_deck_names(cards);
-        declare_arrays(cards);
-        for (auto& c : cards)
-            card(c);
-        finish_deck();
+        const ast::Card* at = nullptr;
+        try {
+            reserve_deck_names(cards);
+            declare_arrays(cards);
+            for (auto& c : cards) {
+                at = &c;
+                card(c);
+            }
+            at = nullptr;
+            finish_deck();
+        } catch (const std::exception& e) {
+            internal_error(at, e.what());
+        }
         return std::move(model_);
     }
 
@@ -58,6 +69,14 @@ class ModelBuilder {
     }
     void error(const ast::Card& c, std::size_t offset, std::string msg) {
         deck_.report(sink_, diag::Severity::Error, stmt(c), offset, std::move(msg));
+    }
+    void internal_error(const ast::Card* c, const std::string& what) {
+        const std::string msg = "internal error: " + what + " (please report)";
+        if (c)
+            error(*c, first_offset(*c), msg);
+        else
+            sink_.error({}, msg);
+        model_.over_budget = true;
     }
     void warning(const ast::Card& c, std::size_t offset, std::string msg) {
         deck_.report(sink_, diag::Severity::Warning, stmt(c), offset, std::move(msg));
