@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "parse/card_parser.hpp"
+#include "run/sample_timing.hpp"
 #include "sema/builder.hpp"
 
 #include <fmt/format.h>
@@ -12,35 +13,65 @@ namespace csmp::pipeline {
 namespace {
 // `*CSMP NATIVE name`: the module's functions replace the deck's FORTRAN FUNCTIONs of the
 // same names (unless --fortran); the FUNCTIONs are still read and checked.
-void apply_native_directives(Translation& t, const std::vector<cards::Directive>& directives,
-                             const Options& options) {
+void native_directive(Translation& t, const cards::Directive& d, const std::string& card,
+                      const Options& options) {
+    auto names = options.native ? options.native(d.argument) : std::nullopt;
+    if (!names) {
+        t.sink.error(d.loc, "csmp has no bundled native module '" + d.argument + "'", card);
+        return;
+    }
+    if (options.fortran) {
+        t.sink.note(d.loc, "--fortran: the deck's own FUNCTIONs run, not module " + d.argument,
+                    card);
+        return;
+    }
+    std::vector<std::string> replaced;
+    std::erase_if(t.functions, [&](const fortran::Subprogram& s) {
+        const bool hit = std::find(names->begin(), names->end(), s.name) != names->end();
+        if (hit) replaced.push_back(s.name);
+        return hit;
+    });
+    t.sink.note(d.loc,
+                "the native functions of module " + d.argument + " replace " +
+                    std::to_string(replaced.size()) +
+                    " FORTRAN FUNCTIONs of the deck (run with --fortran to use the deck's)",
+                card);
+}
+
+// `*CSMP SAMPLES EXACT`: fixed-step methods land a step on every switching instant between
+// their steps (as --exact-samples).
+void samples_directive(Translation& t, const cards::Directive& d, const std::string& card,
+                       const Options&) {
+    if (d.argument != "EXACT") {
+        t.sink.error(d.loc,
+                     "*CSMP SAMPLES takes EXACT (land fixed steps on every sample), not '" +
+                         d.argument + "'",
+                     card);
+        return;
+    }
+    t.exact_samples = true;
+}
+
+struct DirectiveEntry {
+    std::string_view word;
+    void (*apply)(Translation&, const cards::Directive&, const std::string&, const Options&);
+};
+constexpr DirectiveEntry kDirectives[] = {{"NATIVE", native_directive},
+                                          {"SAMPLES", samples_directive}};
+
+// The deck's `*CSMP word argument` cards (comments to a real CSMP), by the table above.
+void apply_directives(Translation& t, const std::vector<cards::Directive>& directives,
+                      const Options& options) {
     for (const auto& d : directives) {
         const std::string card = t.deck.card(d.loc.line);
-        if (d.word != "NATIVE") {
-            t.sink.warning(d.loc, "unknown *CSMP directive '" + d.word + "' (known: NATIVE)", card);
+        const auto* e = std::find_if(std::begin(kDirectives), std::end(kDirectives),
+                                     [&](const DirectiveEntry& x) { return x.word == d.word; });
+        if (e == std::end(kDirectives)) {
+            t.sink.warning(
+                d.loc, "unknown *CSMP directive '" + d.word + "' (known: NATIVE, SAMPLES)", card);
             continue;
         }
-        auto names = options.native ? options.native(d.argument) : std::nullopt;
-        if (!names) {
-            t.sink.error(d.loc, "csmp has no bundled native module '" + d.argument + "'", card);
-            continue;
-        }
-        if (options.fortran) {
-            t.sink.note(d.loc, "--fortran: the deck's own FUNCTIONs run, not module " + d.argument,
-                        card);
-            continue;
-        }
-        std::vector<std::string> replaced;
-        std::erase_if(t.functions, [&](const fortran::Subprogram& s) {
-            const bool hit = std::find(names->begin(), names->end(), s.name) != names->end();
-            if (hit) replaced.push_back(s.name);
-            return hit;
-        });
-        t.sink.note(d.loc,
-                    "the native functions of module " + d.argument + " replace " +
-                        std::to_string(replaced.size()) +
-                        " FORTRAN FUNCTIONs of the deck (run with --fortran to use the deck's)",
-                    card);
+        e->apply(t, d, card, options);
     }
 }
 } // namespace
@@ -60,8 +91,9 @@ void run_stages(Translation* t, const std::string& source, const std::string& fi
     stage = "reading the FORTRAN subprograms";
     t->functions = fortran::read_subprograms(t->deck, t->sink);
     fortran::check_subprograms(t->functions, t->sink);
+    t->exact_samples = options.exact_samples;
     stage = "the *CSMP directives";
-    apply_native_directives(*t, expanded.directives, options);
+    apply_directives(*t, expanded.directives, options);
 
     stage = "building the model";
     sema::DeckSubprograms subs;
@@ -74,6 +106,7 @@ void run_stages(Translation* t, const std::string& source, const std::string& fi
     t->model = sema::build_model(t->deck, cards, options.limits, subs, t->sink);
 
     t->model.unparsed_cards = t->deck.statements.size() - cards.size();
+    t->model.exact_samples = t->exact_samples;
     if (t->model.over_budget) return;
 
     // Name checks and the sort still run after parse errors, so one run reports every problem
@@ -87,6 +120,7 @@ void run_stages(Translation* t, const std::string& source, const std::string& fi
     stage = "lowering the model";
     t->lowered =
         lower::lower_model(t->model, t->sorted, t->symbols, t->sink, &t->functions, options.limits);
+    if (!t->sink.has_errors()) run::check_sample_timing(t->lowered, t->runs, t->sink);
     t->ok = !t->sink.has_errors();
     stage = "compile mode";
     if (t->ok && options.compile) {
