@@ -155,7 +155,7 @@ class Simulator {
         double value = 0;
         int side = 0; // sign of (var - limit) at the first check
         std::string name;
-        std::string other_name; // the limit's variable, if any
+        std::string other_name;                 // the limit's variable, if any
         double before_gap = 0, before_time = 0; // variable - limit at the last unmet check
     };
 
@@ -274,9 +274,9 @@ class Simulator {
     std::vector<lower::Slot> record_; // plotted, not printed
     std::vector<std::string> record_names_;
     std::vector<output::RangeEntry> ranges_;
-    bool locate_option_ = false; // set_locate_finish
-    bool locate_finish_ = false; // this run locates its FINISH crossing
-    int run_number_ = 1;         // RunConfig::number, for notes
+    bool locate_option_ = false;   // set_locate_finish
+    bool locate_finish_ = false;   // this run locates its FINISH crossing
+    int run_number_ = 1;           // RunConfig::number, for notes
     bool steps_wanted_ = false;    // a writer takes every accepted step (--plot)
     bool located_ = false;         // this run's FINISH crossing was located
     std::vector<double> snapshot_; // the accepted point before the step (locate_finish_)
