@@ -113,6 +113,7 @@ int sweep_command(const SweepArgs& args, Loading how, ResultPaths paths) {
         return kUsage;
     }
     std::size_t first = 0, last = plan.cases.size();
+    sweep::FileNames names{args.csv, args.summary, args.mat, {}};
     if (!args.shard.empty()) {
         std::size_t k = 0, n = 0;
         if (auto why = sweep::parse_shard(args.shard, k, n); !why.empty()) {
@@ -120,6 +121,9 @@ int sweep_command(const SweepArgs& args, Loading how, ResultPaths paths) {
             return kUsage;
         }
         std::tie(first, last) = sweep::shard_range(plan.cases.size(), k, n);
+        // What csmp merge checks the shard's files against (FILE.shard).
+        names.shard =
+            sweep::ShardRecord{k, n, plan.cases.size(), sweep::plan_hash(plan), first, last, 0, 0};
     }
 
     // Under mpirun: this rank's slice of the cases (of the shard's, with --shard).
@@ -166,7 +170,7 @@ int sweep_command(const SweepArgs& args, Loading how, ResultPaths paths) {
         for (std::size_t i = 0; i < layout.variables.size() && i < 3; ++i)
             shown.push_back(layout.variables[i]);
     }
-    Report report(plan, layout, shown, !args.quiet, {args.csv, args.summary, args.mat});
+    Report report(plan, layout, shown, !args.quiet, std::move(names));
     if (root && !report.open(why)) {
         std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
         if (mpi) mpi->abort(kIoError);
@@ -239,7 +243,9 @@ int merge_command(const std::string& output, const std::vector<std::string>& inp
     bool io_error = false;
     if (auto why = sweep::merge_files(inputs, output, io_error); !why.empty()) {
         std::fprintf(stderr, "csmp: error: merge: %s\n", why.c_str());
-        return io_error ? kIoError : kUsage;
+        // 74: a file could not be read or written; 65: what the files hold does not make the
+        // whole sweep (a short row, a shard missing or cut short, shards of two sweeps).
+        return io_error ? kIoError : kModelError;
     }
     return kOk;
 }

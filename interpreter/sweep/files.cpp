@@ -31,16 +31,21 @@ void begin_struct(output::MatWriter& mat, const char* name, const char* title,
 
 } // namespace
 
+void Files::Csv::write(const std::string& text) {
+    file->write(text);
+    bytes += text.size();
+    hash.add(text);
+}
+
 bool Files::open(std::string& why) {
-    auto make = [&](const std::string& path, const std::vector<std::string>& header,
-                    std::unique_ptr<io::AtomicFile>& f) {
+    auto make = [&](const std::string& path, const std::vector<std::string>& header, Csv& f) {
         if (path.empty()) return true;
-        f = std::make_unique<io::AtomicFile>(path);
-        if (!f->open()) {
-            why = f->error();
+        f.file = std::make_unique<io::AtomicFile>(path);
+        if (!f.file->open()) {
+            why = f.file->error();
             return false;
         }
-        f->write(csv_line(header));
+        f.write(csv_line(header));
         return true;
     };
     if (!make(names_.csv, layout_.long_columns(), csv_) ||
@@ -73,8 +78,8 @@ void Files::take(const CaseOutcome& c) {
     const auto rows = c.rendered.done && !mat_ ? std::vector<SummaryRow>{} : summarise(layout_, c);
     const CaseOutcome::Rendered fresh = c.rendered.done ? CaseOutcome::Rendered{} : render(c, rows);
     const CaseOutcome::Rendered& text = c.rendered.done ? c.rendered : fresh;
-    if (csv_) csv_->write(text.csv);
-    if (summary_) summary_->write(text.summary);
+    if (csv_) csv_.write(text.csv);
+    if (summary_) summary_.write(text.summary);
     if (!mat_) return;
     scratch_.clear();
     const std::size_t n = long_rows(layout_, c, scratch_);
@@ -103,8 +108,20 @@ bool Files::close(std::string& why) {
         if (ok) why = e;
         ok = false;
     };
-    for (auto* f : {csv_.get(), summary_.get()}) {
-        if (f && !f->commit()) first(f->error());
+    for (auto* f : {&csv_, &summary_}) {
+        if (!*f) continue;
+        const std::string& path = f == &csv_ ? names_.csv : names_.summary;
+        if (!f->file->commit()) {
+            first(f->file->error());
+        } else if (names_.shard) {
+            // The record after the file: a file without one is a shard not (known) finished.
+            ShardRecord r = *names_.shard;
+            r.bytes = f->bytes;
+            r.hash = f->hash.h;
+            io::AtomicFile record(record_path(path));
+            if (record.open()) record.write(format_record(r));
+            if (!record.commit()) first(record.error());
+        }
     }
     if (mat_) {
         mat_->end_run({});

@@ -7,13 +7,17 @@
 //                   not print one), and `summary` (CASE, the swept names, RUN, STATUS: 0 ok,
 //                   1 failed, 2 cancelled; TIME: when the run ended; the final values;
 //                   NAME_MIN/NAME_MAX).
+// With FileNames::shard (csmp sweep --shard K/N), each CSV file gets its record FILE.shard
+// (shard_record.hpp) once it is whole, for csmp merge.
 #pragma once
 
 #include "io/files.hpp"
 #include "output/mat_writer.hpp"
+#include "sweep/shard_record.hpp"
 #include "sweep/tables.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,8 @@ namespace csmp::sweep {
 
 struct FileNames {
     std::string csv, summary, mat;
+    // A shard's record but its `bytes` and `hash` (Files counts them as it writes).
+    std::optional<ShardRecord> shard;
 };
 
 class Files {
@@ -40,7 +46,15 @@ class Files {
   private:
     Layout layout_;
     FileNames names_;
-    std::unique_ptr<io::AtomicFile> csv_, summary_;
+    // A CSV file and the bytes written to it (their count and hash: its shard record).
+    struct Csv {
+        std::unique_ptr<io::AtomicFile> file;
+        std::uint64_t bytes = 0;
+        Fnv1a hash;
+        void write(const std::string& text);
+        explicit operator bool() const { return file != nullptr; }
+    };
+    Csv csv_, summary_;
     std::unique_ptr<output::MatWriter> mat_;
     std::vector<std::vector<double>> mat_summary_; // the summary's rows, written at close
     std::vector<double> scratch_;

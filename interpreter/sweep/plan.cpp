@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <fmt/format.h>
+#include <limits>
 #include <set>
 
 namespace csmp::sweep {
@@ -79,6 +81,27 @@ double draw(const Axis& a, SplitMix& g) {
     return a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
+// The largest |z| Box-Muller gives: u1 = 1 - unit() is at least 2^-53 and |cos| <= 1, so
+// |z| <= sqrt(-2 ln 2^-53) = sqrt(106 ln 2) = 8.5718...; 8.6 bounds it with room for rounding.
+constexpr double kMaxNormalDeviate = 8.6;
+
+// The decimal digits of n * f, n given as digits (schoolbook multiplication): the real case
+// count of a sweep too large for any integer type, for the message that refuses it.
+std::string times(const std::string& n, std::uint64_t f) {
+    std::string out;
+    unsigned __int128 carry = 0;
+    for (std::size_t k = n.size(); k-- > 0;) {
+        carry += static_cast<unsigned __int128>(n[k] - '0') * f;
+        out += static_cast<char>('0' + static_cast<int>(carry % 10));
+        carry /= 10;
+    }
+    for (; carry > 0; carry /= 10)
+        out += static_cast<char>('0' + static_cast<int>(carry % 10));
+    while (out.size() > 1 && out.back() == '0')
+        out.pop_back();
+    return {out.rbegin(), out.rend()};
+}
+
 } // namespace
 
 std::string parse_axis(const std::string& text_in, Axis& out) {
@@ -109,6 +132,18 @@ std::string parse_axis(const std::string& text_in, Axis& out) {
             return "'" + text + "': U(low,high) wants low < high";
         if (out.kind == Axis::Kind::Normal && !(out.b > 0))
             return "'" + text + "': N(mean,sd) wants sd > 0";
+        // Every draw must be a finite number: a + (b - a) u for u in [0, 1) is within [a, b]
+        // when b - a is finite; m + s z with |z| < 8.6 (kMaxNormalDeviate) when |m| + 8.6 s is.
+        if (out.kind == Axis::Kind::Uniform && !std::isfinite(out.b - out.a))
+            return fmt::format("'{}': U({},{}) is wider than the largest number ({}): its "
+                               "draws would overflow",
+                               text, out.a, out.b, std::numeric_limits<double>::max());
+        if (out.kind == Axis::Kind::Normal &&
+            !std::isfinite(std::fabs(out.a) + kMaxNormalDeviate * out.b))
+            return fmt::format("'{}': N({},{}) can draw beyond the largest number ({}): |mean| "
+                               "+ {} sd must be finite",
+                               text, out.a, out.b, std::numeric_limits<double>::max(),
+                               kMaxNormalDeviate);
         return "";
     }
     if (const auto parts = split(rest, ':'); parts.size() == 3) {
@@ -154,13 +189,26 @@ std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases) {
     if (random.empty() && spec.samples > 0)
         return "--sample " + std::to_string(spec.samples) +
                " without a distribution (NAME~U(a,b) or NAME~N(m,s))";
-    double count = random.empty() ? 1.0 : static_cast<double>(spec.samples);
+    // The count: samples times every grid axis' size, multiplied with an overflow check; past
+    // 2^64 - 1 (or the limit) it is refused with its real value, multiplied out in decimal.
+    const std::size_t limit = std::min(max_cases, kMaxPlanCases);
+    std::vector<std::uint64_t> factors;
+    if (!random.empty()) factors.push_back(spec.samples);
     for (const auto* a : grid)
-        count *= static_cast<double>(a->values.size());
-    if (count > static_cast<double>(max_cases))
-        return "the sweep has " + std::to_string(static_cast<unsigned long long>(count)) +
-               " cases, more than the limit of " + std::to_string(max_cases);
-    const auto n = static_cast<std::size_t>(count);
+        factors.push_back(a->values.size());
+    std::uint64_t n64 = 1;
+    bool overflow = false;
+    for (const auto f : factors)
+        overflow = overflow || __builtin_mul_overflow(n64, f, &n64);
+    if (overflow || n64 > limit) {
+        std::string digits = "1";
+        for (const auto f : factors)
+            digits = times(digits, f);
+        return "the sweep has " + digits + " cases, more than the limit of " +
+               std::to_string(limit) +
+               (limit < max_cases ? " (the most a plan holds, whatever --max-cases)" : "");
+    }
+    const auto n = static_cast<std::size_t>(n64);
     const std::size_t per_point = random.empty() ? 1 : std::max<std::size_t>(1, spec.samples);
     plan.cases.assign(n, std::vector<double>(spec.axes.size()));
     for (std::size_t i = 0; i < n; ++i) {
@@ -174,7 +222,16 @@ std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases) {
         }
         SplitMix g{SplitMix::mix(spec.seed) ^ SplitMix::mix(i + 1)};
         for (std::size_t j = 0; j < spec.axes.size(); ++j) {
-            if (spec.axes[j].kind != Axis::Kind::Grid) plan.cases[i][j] = draw(spec.axes[j], g);
+            if (spec.axes[j].kind == Axis::Kind::Grid) continue;
+            plan.cases[i][j] = draw(spec.axes[j], g);
+            // (parse_axis refuses parameters that could draw past DBL_MAX; a hand-made Axis
+            // is checked here)
+            if (!std::isfinite(plan.cases[i][j])) {
+                const auto bad = plan.cases[i][j];
+                plan = Plan{};
+                return fmt::format("case {}: {} drew {}, not a finite number", i + 1,
+                                   spec.axes[j].name, bad);
+            }
         }
     }
     return "";

@@ -41,12 +41,17 @@ struct Plan {
 // applied; a sweep is refused long before this by --max-cases).
 constexpr std::size_t kMaxAxisValues = 10'000'000;
 
+// The most cases a plan holds, whatever --max-cases says: the plan keeps every case's values
+// in memory (100 million cases of one axis: about 3 GB).
+constexpr std::size_t kMaxPlanCases = 100'000'000;
+
 // Reads one axis: "K=0.1:1.0:10", "K=1,2,5", "K=3", "K~U(0.1,1)", "K~N(0.5,0.1)".
 // "" or why not.
 std::string parse_axis(const std::string& text, Axis& out);
 
 // The plan of a spec; "" or why there is none (no axis, a name twice, random axes without
-// samples or samples without random axes, more than `max_cases`).
+// samples or samples without random axes, more than `max_cases` or kMaxPlanCases: the real
+// count, however large, is in the message).
 std::string make_plan(const Spec& spec, Plan& plan, std::size_t max_cases);
 
 // Cases [first, last) of shard k (1-based) of n: contiguous slices in case order, their sizes

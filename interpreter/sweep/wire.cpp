@@ -19,7 +19,8 @@ struct Put {
     }
     void numbers(const std::vector<double>& v) {
         size(v.size());
-        out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+        if (!v.empty()) // (an empty vector's data() may be null)
+            out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
     }
 };
 
@@ -43,18 +44,29 @@ struct Get {
     }
     void text(std::string& s) {
         const std::size_t n = size();
+        if (!ok) return;
         s.assign(p, n);
         p += n;
     }
     void numbers(std::vector<double>& v) {
         const std::size_t n = size();
-        if (n * sizeof(double) > static_cast<std::size_t>(end - p)) {
+        // (n <= the bytes left, so n * 8 cannot overflow)
+        if (!ok || n * sizeof(double) > static_cast<std::size_t>(end - p)) {
             ok = false;
             return;
         }
         v.resize(n);
-        std::memcpy(v.data(), p, n * sizeof(double));
+        // memcpy of nothing from or to a null pointer is still undefined: an empty vector's
+        // data() may be null.
+        if (n > 0) std::memcpy(v.data(), p, n * sizeof(double));
         p += n * sizeof(double);
+    }
+    // An enumerator's or flag's code: anything else marks the bytes as damaged.
+    std::int32_t code(std::int32_t most) {
+        std::int32_t v = 0;
+        raw(v);
+        if (v < 0 || v > most) ok = false;
+        return ok ? v : 0;
     }
 };
 
@@ -106,9 +118,8 @@ bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out) {
         g.raw(index);
         c.index = static_cast<std::size_t>(index);
         g.numbers(c.values);
-        std::int32_t status = 0;
-        g.raw(status);
-        c.status = static_cast<CaseStatus>(status);
+        c.status =
+            static_cast<CaseStatus>(g.code(static_cast<std::int32_t>(CaseStatus::Cancelled)));
         g.text(c.failure);
         const std::size_t runs = g.size();
         for (std::size_t k = 0; g.ok && k < runs; ++k) {
@@ -148,9 +159,7 @@ bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out) {
             r.passes = static_cast<long>(passes);
             c.runs.push_back(std::move(r));
         }
-        std::int32_t rendered = 0;
-        g.raw(rendered);
-        c.rendered.done = rendered != 0;
+        c.rendered.done = g.code(1) != 0;
         g.text(c.rendered.csv);
         g.text(c.rendered.summary);
         g.text(c.rendered.table);

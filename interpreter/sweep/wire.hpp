@@ -11,7 +11,8 @@
 namespace csmp::sweep {
 
 void append(std::string& out, const CaseOutcome& c);
-// Reads every outcome of `bytes`; false when they are damaged (cut short).
+// Reads every outcome of `bytes`; false when they are damaged (cut short, a length past the
+// end, a status or flag out of range). What it reads, appended again, is the bytes it read.
 bool read_all(const std::string& bytes, std::vector<CaseOutcome>& out);
 
 } // namespace csmp::sweep

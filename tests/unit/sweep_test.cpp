@@ -218,12 +218,14 @@ $CSMP merge -o x.csv s1.csv absent.csv 2> absent.err || echo $? >> codes
     EXPECT_NE(r.files["table.txt"].find("  CASE  K             X0            RUN  STATUS"),
               std::string::npos)
         << r.files["table.txt"];
-    EXPECT_NE(r.files["gap.err"].find("cases 6-10 are in none of the files"), std::string::npos)
+    EXPECT_NE(r.files["gap.err"].find("shard 2/3 (cases 6-10) is in none of the files"),
+              std::string::npos)
         << r.files["gap.err"];
-    EXPECT_NE(r.files["twice.err"].find("repeats CASE 1"), std::string::npos);
+    EXPECT_NE(r.files["twice.err"].find("are both shard 1/3"), std::string::npos);
     EXPECT_NE(r.files["absent.err"].find("cannot read 'absent.csv'"), std::string::npos);
-    // Files that do not fit are a usage error (64); a file that cannot be read, I/O (74).
-    EXPECT_EQ(r.files["codes"], "64\n64\n74\n");
+    // Files that do not make the sweep are a data error (65); a file that cannot be read, I/O
+    // (74). (More in sweep_checks_test.)
+    EXPECT_EQ(r.files["codes"], "65\n65\n74\n");
 }
 
 // A case that fails (its loop never ends for N > 0) is reported with its values; the others
