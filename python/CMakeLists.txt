@@ -13,7 +13,7 @@ if(NOT pybind11_FOUND)
 endif()
 
 set(CSMP_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/csmp)
-pybind11_add_module(_csmp module.cpp)
+pybind11_add_module(_csmp module.cpp worker.cpp deck_files.cpp)
 target_link_libraries(_csmp PRIVATE csmp_api)
 set_target_properties(_csmp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CSMP_PYTHON_DIR})
 # The package's Python files beside the module, copied again at every build when they change

@@ -3,20 +3,19 @@
 // arrays, deck errors as exceptions, sweeps as DataFrames, Dask. Every translation and run
 // releases the GIL, so threads run models at once; the objects returned own their data.
 #include "api/csmp.hpp"
+#include "deck_files.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/runner.hpp"
 #include "sweep/tables.hpp"
+#include "worker.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <chrono>
+#include <atomic>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
+#include <memory>
 
 namespace py = pybind11;
 
@@ -48,45 +47,13 @@ py::array_t<double> matrix(const csmp::RunData& r) {
     return a;
 }
 
-// Runs `work` without the GIL on a thread of its own while this thread waits, waking every
-// 50 ms to let Python handle its signals: Ctrl-C (KeyboardInterrupt) sets `cancel`, which
-// stops the run at the end of its step (a sweep starts no other case), and is raised when the
-// work has stopped. Without this a long sweep in a notebook could not be interrupted.
-template <class F> void interruptible(std::atomic<bool>& cancel, F&& work) {
-    std::mutex m;
-    std::condition_variable cv;
-    bool done = false;
-    std::exception_ptr failure;
-    std::thread t([&] {
-        try {
-            work();
-        } catch (...) {
-            failure = std::current_exception();
-        }
-        std::lock_guard<std::mutex> hold(m);
-        done = true;
-        cv.notify_one();
-    });
-    bool interrupted = false;
-    for (;;) {
-        bool finished = false;
-        {
-            py::gil_scoped_release free;
-            std::unique_lock<std::mutex> hold(m);
-            finished = cv.wait_for(hold, std::chrono::milliseconds(50), [&] { return done; });
-        }
-        if (finished) break;
-        if (!interrupted && PyErr_CheckSignals() != 0) { // (only the main thread sees signals)
-            interrupted = true;
-            cancel.store(true);
-        }
-    }
-    {
-        py::gil_scoped_release free;
-        t.join();
-    }
-    if (interrupted) throw py::error_already_set();
-    if (failure) std::rethrow_exception(failure);
+// A CancelToken: set from any thread, it stops the runs and sweeps given it (worker.hpp).
+struct CancelToken {
+    std::shared_ptr<std::atomic<bool>> flag = std::make_shared<std::atomic<bool>>(false);
+};
+
+const std::atomic<bool>* flag_of(const std::optional<CancelToken>& token) {
+    return token ? token->flag.get() : nullptr;
 }
 
 const char* status_name(csmp::RunStatus s) {
@@ -147,7 +114,8 @@ py::tuple plan(const std::vector<std::string>& axes, std::size_t samples, std::u
 // summary as matrices, with the summary's text columns as lists.
 py::dict sweep_table(const csmp::Model& model, const std::vector<std::string>& names,
                      py::array_t<double, py::array::c_style | py::array::forcecast> cases,
-                     std::size_t first, std::size_t last, unsigned jobs) {
+                     std::size_t first, std::size_t last, unsigned jobs,
+                     const std::optional<CancelToken>& token) {
     if (cases.ndim() != 2 || static_cast<std::size_t>(cases.shape(1)) != names.size())
         throw py::value_error("cases must be a (cases, names) matrix");
     csmp::sweep::Plan p;
@@ -171,7 +139,7 @@ py::dict sweep_table(const csmp::Model& model, const std::vector<std::string>& n
     std::vector<std::vector<double>> summary;
     std::vector<std::string> status, finish, message;
     std::atomic<bool> cancel{false};
-    interruptible(cancel, [&] {
+    csmp::python::without_gil(cancel, flag_of(token), [&] {
         csmp::sweep::RunnerOptions o;
         o.cancel = &cancel;
         o.jobs = jobs;
@@ -212,6 +180,20 @@ py::dict sweep_table(const csmp::Model& model, const std::vector<std::string>& n
 
 PYBIND11_MODULE(_csmp, m) {
     m.doc() = "csmp's library API (use the csmp package, which wraps this module)";
+    csmp::python::install_exit_hook(m);
+
+    py::class_<CancelToken>(m, "CancelToken",
+                            "Stops the runs and sweeps given it, from any thread: cancel()")
+        .def(py::init<>())
+        .def(
+            "cancel", [](const CancelToken& t) { t.flag->store(true); },
+            "stop them at the end of their current step (a sweep starts no other case); "
+            "for good: a cancelled token stays cancelled")
+        .def_property_readonly("cancelled", [](const CancelToken& t) { return t.flag->load(); })
+        .def("__repr__", [](const CancelToken& t) {
+            return std::string("<csmp.CancelToken ") +
+                   (t.flag->load() ? "cancelled" : "not cancelled") + ">";
+        });
 
     py::class_<csmp::Message>(m, "Message", "One diagnostic: where, what, the card.")
         .def_property_readonly(
@@ -300,7 +282,9 @@ PYBIND11_MODULE(_csmp, m) {
         .def_readonly("failure", &csmp::Result::failure, "the runtime failure, or None")
         .def_readonly("listing", &csmp::Result::listing,
                       "the print tables, printer plots, WRITE and DEBUG output")
-        .def_readonly("csv", &csmp::Result::csv, "the text (a str) `csmp run --csv` writes");
+        .def_readonly("csv", &csmp::Result::csv, "the text (a str) `csmp run --csv` writes")
+        .def_readonly("interrupted_at", &csmp::Result::interrupted_at,
+                      "'run 1 stopped at TIME=2.5' when cancelled, else ''");
 
     py::class_<csmp::Model>(m, "Model", "A translated deck (immutable; thread-safe).")
         .def_property_readonly("ok", &csmp::Model::ok)
@@ -327,7 +311,8 @@ PYBIND11_MODULE(_csmp, m) {
         .def(
             "run",
             [](const csmp::Model& x, const std::map<std::string, double>& set, bool listing,
-               bool locate_finish, std::optional<std::int64_t> loop_budget) {
+               bool locate_finish, std::optional<std::int64_t> loop_budget,
+               const std::optional<CancelToken>& token) {
                 csmp::RunOptions o;
                 o.set = set;
                 o.listing_text = listing;
@@ -336,19 +321,18 @@ PYBIND11_MODULE(_csmp, m) {
                 std::atomic<bool> cancel{false};
                 o.cancel = &cancel;
                 csmp::Result r;
-                interruptible(cancel, [&] { r = x.run(o); });
+                csmp::python::without_gil(cancel, flag_of(token), [&] { r = x.run(o); });
                 return r;
             },
             py::arg("set") = std::map<std::string, double>{}, py::arg("listing") = true,
-            py::arg("locate_finish") = false, py::arg("loop_budget") = py::none())
+            py::arg("locate_finish") = false, py::arg("loop_budget") = py::none(),
+            py::arg("cancel") = py::none())
         .def(
             "evaluate",
             [](const csmp::Model& x, const std::string& name, const std::vector<double>& args) {
                 csmp::Evaluation e;
-                {
-                    py::gil_scoped_release free;
-                    e = x.evaluate(name, args);
-                }
+                std::atomic<bool> cancel{false}; // (an evaluation is bounded by its loop budget)
+                csmp::python::without_gil(cancel, nullptr, [&] { e = x.evaluate(name, args); });
                 if (!e.value) throw py::value_error(e.why);
                 return *e.value;
             },
@@ -362,8 +346,12 @@ PYBIND11_MODULE(_csmp, m) {
            std::optional<double> max_steps, std::optional<std::int64_t> loop_budget) {
             auto o = options(files, read_disk, fortran, set, compile, compile_cache, max_steps,
                              loop_budget);
-            py::gil_scoped_release free;
-            return csmp::Model::translate(text, file, o);
+            std::atomic<bool> cancel{false};
+            o.compile_cancel = &cancel; // Ctrl-C or the exit stops a compiler that runs
+            std::optional<csmp::Model> model;
+            csmp::python::without_gil(
+                cancel, nullptr, [&] { model.emplace(csmp::Model::translate(text, file, o)); });
+            return std::move(*model);
         },
         py::arg("text"), py::arg("file"), py::arg("files"), py::arg("read_disk"),
         py::arg("fortran"), py::arg("set"), py::arg("compile"), py::arg("compile_cache"),
@@ -375,15 +363,32 @@ PYBIND11_MODULE(_csmp, m) {
            std::optional<std::int64_t> loop_budget) {
             auto o =
                 options({}, true, fortran, set, compile, compile_cache, max_steps, loop_budget);
-            py::gil_scoped_release free;
-            return csmp::Model::load(path, o);
+            std::atomic<bool> cancel{false};
+            o.compile_cancel = &cancel;
+            std::optional<csmp::Model> model;
+            csmp::python::without_gil(cancel, nullptr,
+                                      [&] { model.emplace(csmp::Model::load(path, o)); });
+            return std::move(*model);
         },
         py::arg("path"), py::arg("fortran"), py::arg("set"), py::arg("compile"),
         py::arg("compile_cache"), py::arg("max_steps"), py::arg("loop_budget"));
     m.def("plan", &plan, py::arg("axes"), py::arg("samples"), py::arg("seed"),
           py::arg("max_cases"));
     m.def("sweep_table", &sweep_table, py::arg("model"), py::arg("names"), py::arg("cases"),
-          py::arg("first"), py::arg("last"), py::arg("jobs"));
+          py::arg("first"), py::arg("last"), py::arg("jobs"), py::arg("cancel") = py::none());
+    m.def(
+        "read_deck",
+        [](const std::string& path, std::size_t max_cards) -> py::object {
+            std::optional<csmp::python::DeckFiles> d;
+            std::atomic<bool> cancel{false};
+            csmp::python::without_gil(cancel, nullptr,
+                                      [&] { d = csmp::python::read_deck_files(path, max_cards); });
+            if (!d) return py::none();
+            return py::make_tuple(d->text, d->files);
+        },
+        py::arg("path"), py::arg("max_cards"),
+        "(the deck's text, {INCLUDEd path: text}), or None when the deck cannot be read");
+    m.attr("included_cards") = csmp::Limits{}.included_cards;
     m.def("load_native_module", &csmp::load_native_module, py::arg("path"));
     m.attr("__version__") = CSMP_VERSION;
 }

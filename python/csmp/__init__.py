@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import errno
 import hashlib
+import math
+import numbers
 import os
 import threading
 from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
@@ -22,13 +24,13 @@ from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
 import numpy as np
 
 from . import _csmp
-from ._csmp import DataValue, Message, RangeValue, Run  # noqa: F401  (re-exported)
+from ._csmp import CancelToken, DataValue, Message, RangeValue, Run  # noqa: F401  (re-exported)
 
 __version__ = _csmp.__version__
 
 __all__ = [
     "DeckError", "DeckFileNotFoundError", "RunError", "Model", "Result", "load", "translate", "sweep", "plan",
-    "Message", "DataValue", "RangeValue", "Run", "load_native_module",
+    "Message", "DataValue", "RangeValue", "Run", "CancelToken", "load_native_module",
 ]
 
 try:  # pandas is optional: DataFrames when it is there
@@ -82,7 +84,8 @@ class Result:
     """What Model.run gives: `runs` (csmp.Run, with NumPy arrays), `listing` (the print
     tables and printer plots as the CLI prints them), `csv` (the text `csmp run --csv` writes,
     a str),
-    `status`, `exit_code`, `messages`, `failure`."""
+    `status`, `exit_code`, `messages`, `failure`, `interrupted_at` ('run 1 stopped at
+    TIME=2.5' when a CancelToken stopped it, else '')."""
 
     def __init__(self, raw: "_csmp.Result", columns: List[str]):
         self._raw = raw
@@ -94,6 +97,7 @@ class Result:
         self.failure: Optional[Message] = raw.failure
         self.listing: str = raw.listing
         self.csv: str = raw.csv
+        self.interrupted_at: str = raw.interrupted_at
 
     @property
     def ok(self) -> bool:
@@ -138,8 +142,9 @@ class Model:
     """A translated deck. Make one with csmp.load(path) or csmp.translate(text).
 
     It is immutable: run() it as often as you like, from any number of threads, with other
-    values (`set=`). It pickles (by its text and options, translated again where it is
-    unpickled), so it travels to Dask workers and processes."""
+    values (`set=`). It pickles by its texts (the deck's and its INCLUDEd files', as they were
+    read) and options, translated again where it is unpickled without reading the disk, so it
+    travels to Dask workers and processes."""
 
     def __init__(self, raw: "_csmp.Model", spec: Dict[str, Any]):
         self._m = raw
@@ -188,16 +193,23 @@ class Model:
 
     def run(self, set: Optional[Mapping[str, float]] = None, *, listing: bool = True,
             locate_finish: bool = False, loop_budget: Optional[int] = None,
-            check: bool = True) -> Result:
+            check: bool = True, cancel: Optional[CancelToken] = None) -> Result:
         """Runs every run of the deck with `set` (NAME -> value) overriding PARAMETER,
         CONSTANT, INCON, TABLE elements and TIMER values. Raises RunError when a run fails
         (`check=False`: returns the Result with its status instead). A model that did not
-        translate raises DeckError (with its messages)."""
+        translate raises DeckError (with its messages).
+
+        cancel: a csmp.CancelToken; its cancel(), from any thread, stops the run at the end of
+        its current step, and the Result so far is returned with status 'interrupted' (never
+        a RunError: the stop was asked for)."""
+        budget = _whole_budget("loop_budget", loop_budget)
+        overrides = _values(set)
+        _token(cancel)
         if check and not self._m.ok:
             raise DeckError(self._m.messages, self._m.messages_text(False))
-        raw = self._m.run(_values(set), listing, locate_finish, loop_budget)
+        raw = self._m.run(overrides, listing, locate_finish, budget, cancel)
         result = Result(raw, self._m.print_variables)
-        if check and not result.ok:
+        if check and not result.ok and result.status != "interrupted":
             raise RunError(result)
         return result
 
@@ -213,7 +225,74 @@ class Model:
 
 
 def _values(set: Optional[Mapping[str, float]]) -> Dict[str, float]:
-    return {str(k).upper(): float(v) for k, v in (set or {}).items()}
+    """The overrides with upper-case names; a value that is not a finite number is refused, as
+    the CLI's --set refuses it (a NaN or infinite PARAMETER would only give NaN results)."""
+    out = {}
+    for k, v in (set or {}).items():
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            raise TypeError(f"set={{{str(k)!r}: {v!r}}}: an override must be a number, "
+                            f"not {type(v).__name__}") from None
+        if not math.isfinite(x):
+            raise ValueError(f"set={{{str(k)!r}: {v!r}}}: an override must be a finite number")
+        out[str(k).upper()] = x
+    return out
+
+
+def _number(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, not {type(value).__name__} ({value!r})")
+    return float(value)
+
+
+def _positive_limit(name: str, value: Any) -> Optional[float]:
+    """A limit that is a count (max_steps): None (the default), or a finite number > 0. Zero,
+    a negative number, NaN or infinity would make every run refused, or no limit at all."""
+    if value is None:
+        return None
+    x = _number(name, value)
+    if not math.isfinite(x) or x <= 0:
+        raise ValueError(f"{name} must be a finite number > 0, not {value!r}")
+    return x
+
+
+def _whole_budget(name: str, value: Any) -> Optional[int]:
+    """loop_budget: None (the default), or a whole number of instructions in 1 .. 2**63-1 (an
+    int64, csmp's counter)."""
+    if value is None:
+        return None
+    x = _positive_limit(name, value)
+    if isinstance(value, numbers.Integral):
+        n = int(value)
+    elif float(x).is_integer():
+        n = int(x)
+    else:
+        raise ValueError(f"{name} must be a whole number of instructions, not {value!r}")
+    if n > 2**63 - 1:
+        raise ValueError(f"{name} must be at most 2**63-1, not {value!r}")
+    return n
+
+
+def _count(name: str, value: Any, least: int) -> int:
+    """A whole-number option of a sweep (jobs, samples, seed, max_cases, chunks), >= least."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a whole number, not {type(value).__name__} "
+                        f"({value!r})")
+    if isinstance(value, numbers.Integral):
+        n = int(value)
+    elif math.isfinite(float(value)) and float(value).is_integer():
+        n = int(value)
+    else:
+        raise ValueError(f"{name} must be a whole number, not {value!r}")
+    if n < least:
+        raise ValueError(f"{name} must be at least {least}, not {value!r}")
+    return n
+
+
+def _token(cancel: Any) -> None:
+    if cancel is not None and not isinstance(cancel, CancelToken):
+        raise TypeError(f"cancel must be a csmp.CancelToken, not {type(cancel).__name__}")
 
 
 def _make(spec: Dict[str, Any], check: bool) -> Model:
@@ -248,8 +327,9 @@ def _rebuild(spec: Dict[str, Any]) -> Model:
 
 def _options(fortran, set, compile, compile_cache, max_steps, loop_budget) -> Dict[str, Any]:
     return dict(fortran=bool(fortran), set=_values(set), compile=bool(compile),
-                compile_cache=str(compile_cache or ""), max_steps=max_steps,
-                loop_budget=loop_budget)
+                compile_cache=str(compile_cache or ""),
+                max_steps=_positive_limit("max_steps", max_steps),
+                loop_budget=_whole_budget("loop_budget", loop_budget))
 
 
 def load(path: Union[str, os.PathLike], *, set: Optional[Mapping[str, float]] = None,
@@ -262,15 +342,29 @@ def load(path: Union[str, os.PathLike], *, set: Optional[Mapping[str, float]] = 
     *CSMP NATIVE; compile: run as native code (`--compile`); max_steps, loop_budget: the
     limits. Raises DeckError when the deck has errors (`check=False`: returns the model, whose
     `ok` is False), and DeckFileNotFoundError (a DeckError and a FileNotFoundError) when
-    there is no file at `path`, whatever `check` says."""
-    spec = dict(kind="load", path=os.fspath(path),
-                **_options(fortran, set, compile, compile_cache, max_steps, loop_budget))
-    m = _make(spec, check=False)
+    there is no file at `path`, whatever `check` says.
+
+    The model keeps the texts read (the deck's and every INCLUDEd file's): it pickles as them,
+    so deleting or editing the files afterwards changes nothing where it is unpickled."""
+    path = os.fspath(path)
+    options = _options(fortran, set, compile, compile_cache, max_steps, loop_budget)
+    read = _csmp.read_deck(path, _csmp.included_cards)
+    if read is None:  # no file (or unreadable): csmp's own load says why
+        spec = dict(kind="load", path=path, **options)
+        m = _make(spec, check=False)
+    else:
+        text, files = read
+        spec = dict(kind="text", text=text, file=path, files=dict(files), read_disk=False,
+                    **options)
+        # Translated as Model::load would (an INCLUDE missing from `files` is looked for on
+        # the disk and reported as the CLI reports it); the pickle holds the texts alone.
+        m = _make(dict(spec, read_disk=True), check=False)
+        m._spec = spec
     if not m.ok:
         # Asked only after csmp could not translate it: a missing file is told from a deck
         # with errors by the file system, not by the message's words.
-        if not os.path.exists(spec["path"]):
-            raise DeckFileNotFoundError(m.messages, m.messages_text(False), spec["path"])
+        if read is None and not os.path.exists(path):
+            raise DeckFileNotFoundError(m.messages, m.messages_text(False), path)
         if check:
             raise DeckError(m.messages, m.messages_text(False))
     return m
@@ -322,7 +416,8 @@ def plan(grid: Optional[Mapping[str, Any]] = None,
     axes = [_axis_text(n.upper(), v) for n, v in (grid or {}).items()]
     for n, d in (distributions or {}).items():
         axes.append(f"{n.upper()}~{d.strip()}")
-    names, cases = _csmp.plan(axes, int(samples), int(seed), int(max_cases))
+    names, cases = _csmp.plan(axes, _count("samples", samples, 0), _count("seed", seed, 0),
+                              _count("max_cases", max_cases, 1))
     return list(names), cases
 
 
@@ -336,8 +431,8 @@ def _explicit(cases: Any) -> Tuple[List[str], np.ndarray]:
 
 
 def _chunk(model: Model, names: List[str], cases: np.ndarray, first: int, last: int,
-           jobs: int) -> Dict[str, Any]:
-    return _csmp.sweep_table(model._m, names, cases, first, last, jobs)
+           jobs: int, cancel: Optional[CancelToken] = None) -> Dict[str, Any]:
+    return _csmp.sweep_table(model._m, names, cases, first, last, jobs, cancel)
 
 
 class SweepResult:
@@ -360,7 +455,7 @@ def _join(parts: List[Dict[str, Any]]) -> Dict[str, Any]:
 def sweep(model: Model, grid: Optional[Mapping[str, Any]] = None, *,
           distributions: Optional[Mapping[str, str]] = None, samples: int = 0, seed: int = 1,
           cases: Any = None, jobs: int = 0, client: Any = None, chunks: Optional[int] = None,
-          max_cases: int = 1_000_000):
+          max_cases: int = 1_000_000, cancel: Optional[CancelToken] = None):
     """Runs `model` over a grid, a Monte Carlo sample (distributions + samples) or explicit
     `cases` (a DataFrame or a list of dicts, one column per name).
 
@@ -372,7 +467,18 @@ def sweep(model: Model, grid: Optional[Mapping[str, Any]] = None, *,
 
     jobs: threads of this process (0: one per core). client: a dask.distributed Client: the
     cases go to its workers in `chunks` pieces (default: 4 per worker thread), each worker
-    translating the model once; the result is the same, row for row."""
+    translating the model once; the result is the same, row for row.
+
+    cancel: a csmp.CancelToken (threads only); its cancel(), from any thread, stops the cases
+    running at the end of their step and starts no other: the summary says 'cancelled' for
+    the cases not run."""
+    jobs = _count("jobs", jobs, 0)
+    _token(cancel)
+    if cancel is not None and client is not None:
+        raise ValueError("cancel= stops a sweep on threads; a Dask sweep is stopped with "
+                         "client.cancel(...)")
+    if chunks is not None:
+        chunks = _count("chunks", chunks, 1)
     if isinstance(samples, Mapping):
         raise TypeError("samples is the number of draws; give the distributions as "
                         "distributions={'K': 'U(0.1,1)'}")
@@ -382,7 +488,7 @@ def sweep(model: Model, grid: Optional[Mapping[str, Any]] = None, *,
         names, matrix = plan(grid, distributions, samples, seed, max_cases)
     n = len(matrix)
     if client is None:
-        parts = [_chunk(model, names, matrix, 0, n, int(jobs))]
+        parts = [_chunk(model, names, matrix, 0, n, jobs, cancel)]
     else:
         if chunks is None:
             threads = sum(client.nthreads().values()) or 1
