@@ -3,6 +3,7 @@
 //   74 I/O error.
 #include "api/csmp.hpp"
 #include "api/explain.hpp"
+#include "api/output_volume.hpp"
 #include "cli/common.hpp"
 #include "cli/output_checks.hpp"
 #include "cli/sweep_command.hpp"
@@ -124,6 +125,9 @@ int check_command(const std::string& path, const Loading& how) {
     if (!model) return code;
     std::printf("%s: ok: %zu run%s\n", path.c_str(), model->run_count(),
                 model->run_count() == 1 ? "" : "s");
+    const auto volume =
+        csmp::output_volume_text(csmp::output_volume(*model), how.limits.output_rows);
+    if (!volume.empty()) std::fprintf(stderr, "csmp: note: %s\n", volume.c_str());
     return kOk;
 }
 
@@ -329,6 +333,11 @@ int main(int argc, char** argv) {
         sub->add_option("--max-steps", how.limits.steps,
                         "steps (and output rows) a run may take; a deck asking for more is "
                         "refused")
+            ->type_name("N")
+            ->check(CLI::PositiveNumber);
+        sub->add_option("--max-rows", how.limits.output_rows,
+                        "output rows all the runs together may write (default 1e7); a deck "
+                        "asking for more is refused before anything is written")
             ->type_name("N")
             ->check(CLI::PositiveNumber);
         sub->add_option("--load", modules,

@@ -145,6 +145,11 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
     }
     Accumulated acc;
     int number = 1;
+    // The output rows of the runs so far, against limits.output_rows; the TIMER cards in force
+    // (FINTIM's, PRDEL's, OUTDEL's) are where a refusal points.
+    double total_rows = 0;
+    bool rows_refused = false;
+    std::map<std::string, sema::Located> timer_at;
     for (const auto& block : model.runs) {
         const sema::DataAssignment* family = nullptr;
         for (const auto& d : block.data) {
@@ -154,8 +159,10 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
         for (const auto& [name, value] : overrides) {
             if (acc.data.count(name)) acc.data[name] = value;
         }
-        for (const auto& v : block.timer)
+        for (const auto& v : block.timer) {
             acc.timer[v.name] = v.value;
+            timer_at[v.name] = v;
+        }
         for (const auto& [name, value] : overrides) {
             if (sema::is_timer_variable(name)) acc.timer[name] = value;
         }
@@ -236,6 +243,32 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
         if (follow_on) continue;
 
         const std::size_t values = family ? family->values.size() : 1;
+        const double rows = diag::output_rows(timing.fintim, std::min(timing.prdel, timing.outdel));
+        total_rows += rows * static_cast<double>(values);
+        if (!rows_refused && !(total_rows <= limits.output_rows)) {
+            rows_refused = true;
+            // The TIMER card that sets the interval (else FINTIM); a --set value has no card.
+            const sema::Located* at = &block.end;
+            for (const char* name : {"FINTIM", "OUTDEL", "PRDEL"}) {
+                if (auto it = timer_at.find(name); it != timer_at.end() && !overrides.count(name))
+                    at = &it->second;
+            }
+            // Whole counts in full below 2^53 (10000001 is not 1e+07), else with an exponent.
+            auto count = [](double n) {
+                return n < 9.0e15 ? fmt::format("{:.0f}", n) : fmt::format("{:.4g}", n);
+            };
+            sink.error(at->loc,
+                       fmt::format("the runs would write {} output rows in all (run {}: {} "
+                                   "rows, FINTIM/min(PRDEL,OUTDEL)+1 = {}/{}+1{}); csmp allows at "
+                                   "most {} over all runs (--max-rows N raises the limit)",
+                                   count(total_rows), number, count(rows),
+                                   output::exact(timing.fintim),
+                                   output::exact(std::min(timing.prdel, timing.outdel)),
+                                   values > 1 ? fmt::format(", {} runs of the family", values)
+                                              : std::string(),
+                                   count(limits.output_rows)),
+                       at->card);
+        }
         for (std::size_t k = 0; k < values; ++k) {
             RunConfig rc;
             rc.number = number++;
