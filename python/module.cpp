@@ -331,8 +331,8 @@ PYBIND11_MODULE(_csmp, m) {
             "evaluate",
             [](const csmp::Model& x, const std::string& name, const std::vector<double>& args) {
                 csmp::Evaluation e;
-                std::atomic<bool> cancel{false}; // (an evaluation is bounded by its loop budget)
-                csmp::python::without_gil(cancel, nullptr, [&] { e = x.evaluate(name, args); });
+                // Bounded by its loop budget; a thread per call would cost more than it.
+                csmp::python::briefly_without_gil([&] { e = x.evaluate(name, args); });
                 if (!e.value) throw py::value_error(e.why);
                 return *e.value;
             },
@@ -380,9 +380,8 @@ PYBIND11_MODULE(_csmp, m) {
         "read_deck",
         [](const std::string& path, std::size_t max_cards) -> py::object {
             std::optional<csmp::python::DeckFiles> d;
-            std::atomic<bool> cancel{false};
-            csmp::python::without_gil(cancel, nullptr,
-                                      [&] { d = csmp::python::read_deck_files(path, max_cards); });
+            csmp::python::briefly_without_gil(
+                [&] { d = csmp::python::read_deck_files(path, max_cards); });
             if (!d) return py::none();
             return py::make_tuple(d->text, d->files);
         },

@@ -124,6 +124,30 @@ void without_gil(std::atomic<bool>& cancel, const std::atomic<bool>* token,
     if (job.failure) std::rethrow_exception(job.failure);
 }
 
+void briefly_without_gil(const std::function<void()>& work) {
+    auto& reg = registry();
+    std::atomic<bool> unused{false}; // the hook sets it; nothing here can stop on it
+    {
+        std::lock_guard<std::mutex> hold(reg.m);
+        if (reg.closed) throw std::runtime_error("csmp: the Python interpreter is exiting");
+        reg.running.insert(&unused);
+    }
+    std::exception_ptr failure;
+    PyThreadState* state = PyEval_SaveThread(); // (plain calls: see without_gil)
+    try {
+        work();
+    } catch (...) {
+        failure = std::current_exception();
+    }
+    {
+        std::lock_guard<std::mutex> hold(reg.m);
+        reg.running.erase(&unused);
+    }
+    reg.cv.notify_all();
+    PyEval_RestoreThread(state);
+    if (failure) std::rethrow_exception(failure);
+}
+
 void install_exit_hook(py::module_& m) {
     auto threading = py::module_::import("threading");
     main_thread = threading.attr("main_thread")().attr("ident").cast<unsigned long>();

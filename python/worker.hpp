@@ -25,6 +25,11 @@ namespace csmp::python {
 void without_gil(std::atomic<bool>& cancel, const std::atomic<bool>* token,
                  const std::function<void()>& work);
 
+// Runs short work that nothing can cancel (an evaluation, reading a deck's files) on this
+// thread without the GIL, at the cost of no thread: Ctrl-C is seen when it returns. The exit
+// hook waits for it too. Throws RuntimeError when the interpreter is exiting.
+void briefly_without_gil(const std::function<void()>& work);
+
 // Registers (with Python's atexit) the hook that cancels and waits for every running worker,
 // and notes which thread is the main one (the one signals reach). Call once, at import.
 void install_exit_hook(pybind11::module_& m);
