@@ -79,23 +79,30 @@ void without_gil(std::atomic<bool>& cancel, const std::atomic<bool>* token,
     if (token && token->load()) cancel.store(true);
     const bool on_main = PyThread_get_thread_ident() == main_thread;
     Job job;
-    std::thread t([&] {
-        try {
-            work();
-        } catch (...) {
-            job.failure = std::current_exception();
-        }
-        {
-            std::lock_guard<std::mutex> hold(job.m);
-            job.done = true;
-        }
-        job.cv.notify_all();
-        {
-            std::lock_guard<std::mutex> hold(reg.m);
-            reg.running.erase(&cancel);
-        }
-        reg.cv.notify_all();
-    });
+    std::thread t;
+    try {
+        t = std::thread([&] {
+            try {
+                work();
+            } catch (...) {
+                job.failure = std::current_exception();
+            }
+            {
+                std::lock_guard<std::mutex> hold(job.m);
+                job.done = true;
+            }
+            job.cv.notify_all();
+            {
+                std::lock_guard<std::mutex> hold(reg.m);
+                reg.running.erase(&cancel);
+            }
+            reg.cv.notify_all();
+        });
+    } catch (...) { // no thread (std::system_error): the exit hook must not wait for it
+        std::lock_guard<std::mutex> hold(reg.m);
+        reg.running.erase(&cancel);
+        throw;
+    }
     Joiner joiner{t, cancel};
     bool interrupted = false;
     // The GIL is given up and taken back by plain calls, not by a destructor: taking it back
