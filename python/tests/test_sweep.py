@@ -72,8 +72,11 @@ def test_fa18_grid_equals_csmp_sweep(cli, exact, tmp_path, fig4_01_deck):
     df = csmp.sweep(m, grid={"QC": "200:400:3", "PS": [900, 1000]}, jobs=2)
     assert_sweep_matches_cli(exact, df, c, s, "fig4_01 grid")
     assert df.shape == (6 * 321, 5 + len(m.print_variables))
-    # -0 is written "-0" and read back as -0.0: the bits say so.
-    assert (np.signbit(df.to_numpy(float)) & (df.to_numpy(float) == 0)).any()
+    # The deck's zeros include negative ones (QNTZR of -0, -X at X = 0): the run writes every
+    # one as 0, in the frame as in the CSV (docs/semantics.md, "Sampled data"), so no cell is -0.0
+    # and the bitwise comparison above holds them to it.
+    values = df.select_dtypes("number").to_numpy(float)
+    assert (values == 0).any() and not (np.signbit(values) & (values == 0)).any()
 
 
 def test_range_extremes_in_the_summary(cli, exact, tmp_path, small_decks):
