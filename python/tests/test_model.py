@@ -155,7 +155,10 @@ def test_messages_of_a_deck_that_runs(cli, decks_dir):
     # As `csmp check` prints them (the deck named the same way: relative to the cwd).
     p = cli(["check", "past_column_72.csmp"], cwd=d)
     rel = csmp.translate((d / "past_column_72.csmp").read_text(), "past_column_72.csmp")
-    assert rel.messages_text() == p.stderr
+    # ... followed by check's own note of the output's size (the CLI's, not a model message).
+    assert p.stderr.startswith(rel.messages_text())
+    rest = p.stderr[len(rel.messages_text()):]
+    assert rest.startswith("csmp: note: the output: 1 run of 3 rows") and rest.count("\n") == 1
 
     u = csmp.load(d / "undefined_name.csmp")  # a warning only: K is zero and Y stays 1
     assert u.ok and [x.severity for x in u.messages] == ["warning"]
