@@ -75,8 +75,9 @@ foreach(part cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoi
   endif()
 endforeach()
 
-# The fuzz target (tests/fuzz, tools/fuzz): clang's libFuzzer over the whole pipeline, with
-# ASan and UBSan; every other target is instrumented for coverage.
+# The fuzz targets (tests/fuzz, tools/fuzz): clang's libFuzzer over the whole pipeline
+# (fuzz_deck) and the sweep's readers (fuzz_sweep), with ASan and UBSan; every other target is
+# instrumented for coverage.
 option(CSMP_FUZZ "Build the libFuzzer target tests/fuzz (clang only)" OFF)
 if(CSMP_FUZZ)
   set(CSMP_SANITIZE ON)
@@ -179,6 +180,9 @@ if(CSMP_FUZZ)
   add_executable(fuzz_deck tests/fuzz/fuzz_deck.cpp)
   target_link_libraries(fuzz_deck PRIVATE csmp_api)
   target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_sweep tests/fuzz/fuzz_sweep.cpp)
+  target_link_libraries(fuzz_sweep PRIVATE csmp_api)
+  target_link_options(fuzz_sweep PRIVATE -fsanitize=fuzzer)
 endif()
 
 # The benchmarks (bench/run runs them): built with everything, so they never stop compiling.

@@ -33,6 +33,12 @@ if(NOT CSMP_FUZZ)
   file(GLOB CSMP_FUZZ_REGRESSIONS CONFIGURE_DEPENDS fuzz/regressions/*)
   add_test(NAME fuzz_regressions COMMAND fuzz_replay ${CSMP_FUZZ_REGRESSIONS})
   set_tests_properties(fuzz_regressions PROPERTIES TIMEOUT 120)
+  # The same for the sweep target (plan, merge, MPI wire; tests/fuzz/fuzz_sweep.cpp).
+  add_executable(fuzz_sweep_replay fuzz/fuzz_sweep.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_sweep_replay PRIVATE csmp_api)
+  file(GLOB CSMP_FUZZ_SWEEP_REGRESSIONS CONFIGURE_DEPENDS fuzz/sweep_regressions/*)
+  add_test(NAME fuzz_sweep_regressions COMMAND fuzz_sweep_replay ${CSMP_FUZZ_SWEEP_REGRESSIONS})
+  set_tests_properties(fuzz_sweep_regressions PROPERTIES TIMEOUT 120)
 endif()
 
 # The browser build (tools/build-web makes CSMP_WEB_SITE): the wasm module against the CLI on

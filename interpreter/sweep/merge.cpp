@@ -40,7 +40,7 @@ bool row(const std::string& text, std::size_t at, std::size_t& fields, std::stri
             first += c;
         }
     }
-    return false; // (merge_files checked that the file ends in a newline: an open quote)
+    return false; // (read_shard checked that the file ends in a newline: an open quote)
 }
 
 std::string cases_text(std::size_t first, std::size_t last) { // [first, last), 0-based
@@ -81,6 +81,8 @@ std::string read_shard(const std::string& path, Shard& s, bool& io_error) {
                "' differs from what its shard wrote (its FNV-1a hash is not the "
                "one in '" +
                rpath + "')";
+    if (!s.text.empty() && s.text.back() != '\n')
+        return "'" + path + "' ends in the middle of a row (is the shard finished?)";
     s.body = s.text.find('\n');
     if (s.body == std::string::npos || s.text.compare(0, 5, "CASE,") != 0)
         return "'" + path + "' is not a csmp sweep table (no CASE header)";

@@ -24,7 +24,7 @@ namespace {
 
 // A run longer than this is cancelled (the cancel path under test too); translation is bounded
 // by the budgets below.
-constexpr auto kRunTime = std::chrono::milliseconds(500);
+constexpr auto kRunTime = std::chrono::milliseconds(100);
 
 std::atomic<bool> g_cancel{false};
 std::atomic<std::int64_t> g_deadline{0}; // steady_clock ticks; 0 = none
@@ -74,14 +74,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     };
     options.native = csmp::api::bundled_module;
     options.set = {};
-    options.limits.macro_statements = 20'000;
-    options.limits.included_cards = 20'000;
-    options.limits.array_elements = 2'000;
-    options.limits.total_array_elements = 20'000;
-    options.limits.slots = 1'000'000;
-    options.limits.steps = 5'000;
-    options.limits.loop_instructions = 2'000'000;
-    options.limits.diagnostics = 20;
+    // Budgets a fifth to a tenth of what they were (24 inputs a second): a deck's cost grows with
+    // its cards, slots, steps (output rows: each written by four writers) and loop instructions, so
+    // these bound one input to a few milliseconds; the limits' own refusals are paths under test as
+    // much as the runs.
+    options.limits.macro_statements = 2'000;
+    options.limits.included_cards = 2'000;
+    options.limits.array_elements = 500;
+    options.limits.total_array_elements = 2'000;
+    options.limits.slots = 100'000;
+    options.limits.steps = 1'000;
+    options.limits.loop_instructions = 200'000;
+    options.limits.diagnostics = 10;
     auto t = csmp::pipeline::translate(deck, "fuzz.csmp", options);
     std::string listing = csmp::diag::format_all(t->sink); // formatting is under test too
     if (!t->ok) return 0;
