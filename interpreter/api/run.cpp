@@ -10,6 +10,7 @@
 #include "output/mat_writer.hpp"
 #include "output/number_format.hpp"
 #include "output/progress.hpp"
+#include "output/renamed_writer.hpp"
 #include "pipeline/pipeline.hpp"
 #include "run/simulation.hpp"
 #include "sema/expr_walk.hpp"
@@ -107,7 +108,9 @@ void fail(Result& r, RunStatus status, int code, const std::string& text) {
 // `runs` are the runs as planned for this call; `columns` the CSV's (every PRINT name once).
 bool open_files(const std::vector<run::RunConfig>& runs, const std::vector<std::string>& columns,
                 const RunOptions& o, Result& r, std::vector<std::unique_ptr<output::Writer>>& owned,
-                output::GnuplotWriter*& plots, const std::set<std::string>& stairs) {
+                output::GnuplotWriter*& plots, const std::set<std::string>& stairs,
+                const output::NameMap& renames) {
+    const std::string time_name = output::renamed(renames, "TIME");
     auto file = [&](const std::string& path) -> std::unique_ptr<io::AtomicFile> {
         auto f = std::make_unique<io::AtomicFile>(path);
         if (!f->open()) {
@@ -120,7 +123,8 @@ bool open_files(const std::vector<run::RunConfig>& runs, const std::vector<std::
         if (path.empty()) continue;
         auto f = file(path);
         if (!f) return false;
-        owned.push_back(std::make_unique<output::CsvWriter>(std::move(f), columns, sep));
+        owned.push_back(std::make_unique<output::CsvWriter>(
+            std::move(f), columns, sep, output::CsvWriter::Source::Print, time_name));
     }
     // PREPAR's data set (S/360: for an external plotting program): when a run asks for it.
     std::vector<std::vector<std::string>> prepared;
@@ -134,9 +138,9 @@ bool open_files(const std::vector<run::RunConfig>& runs, const std::vector<std::
         if (!f) return false;
         r.messages.push_back({Severity::Note, "", 0, 0, "PREPAR: the data set is '" + path + "'",
                               "", "csmp: note: PREPAR: the data set is '" + path + "'\n"});
-        owned.push_back(
-            std::make_unique<output::CsvWriter>(std::move(f), output::CsvWriter::union_of(prepared),
-                                                ',', output::CsvWriter::Source::Prepar));
+        owned.push_back(std::make_unique<output::CsvWriter>(
+            std::move(f), output::renamed(renames, output::CsvWriter::union_of(prepared)), ',',
+            output::CsvWriter::Source::Prepar, time_name));
     } else if (prepared.empty() && !o.prepar_file.empty()) {
         r.messages.push_back({Severity::Note, "", 0, 0,
                               "--prepar: the deck has no PREPAR card; nothing written", "",
@@ -221,21 +225,28 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
     std::vector<std::vector<std::string>> lists;
     for (const auto& rc : *runs)
         lists.push_back(rc.print);
-    const auto columns = output::CsvWriter::union_of(lists);
+    const auto columns = output::renamed(t.renames, output::CsvWriter::union_of(lists));
     io::StringOutput* csv_text = nullptr;
     if (o.csv_text) {
         auto s = std::make_unique<io::StringOutput>();
         csv_text = s.get();
-        owned.push_back(std::make_unique<output::CsvWriter>(std::move(s), columns, ','));
+        owned.push_back(std::make_unique<output::CsvWriter>(std::move(s), columns, ',',
+                                                            output::CsvWriter::Source::Print,
+                                                            output::renamed(t.renames, "TIME")));
     }
     output::GnuplotWriter* plots = nullptr;
     const std::set<std::string> stairs = stairs_of(t.model, t.lowered);
-    if (!open_files(*runs, columns, o, r, owned, plots, stairs)) return r;
+    if (!open_files(*runs, columns, o, r, owned, plots, stairs, t.renames)) return r;
     owned.push_back(std::make_unique<api::Recorder>(r.runs, stairs, o.columns));
     if (o.progress) owned.push_back(std::make_unique<api::ProgressCallback>(o.progress));
+    // RENAME: every writer shows the deck's names for the renamed system variables.
+    std::vector<std::unique_ptr<output::Writer>> renaming;
     std::vector<output::Writer*> writers;
-    for (auto& w : owned)
-        writers.push_back(w.get());
+    for (auto& w : owned) {
+        if (!t.renames.empty())
+            renaming.push_back(std::make_unique<output::RenamedWriter>(w.get(), t.renames));
+        writers.push_back(t.renames.empty() ? w.get() : renaming.back().get());
+    }
 
     run::Simulator sim(t.lowered);
     // WRITE and CALL DEBUG print into the listing, between the rows of the print table.

@@ -7,11 +7,11 @@
 namespace csmp::output {
 
 CsvWriter::CsvWriter(std::unique_ptr<io::Output> file, std::vector<std::string> columns, char sep,
-                     Source source)
+                     Source source, const std::string& time_name)
     : file_(std::move(file)), columns_(std::move(columns)), sep_(sep), source_(source) {
     std::string header = "RUN";
     header += sep_;
-    header += "TIME";
+    header += time_name;
     for (const auto& n : columns_) {
         header += sep_;
         // A two-dimensional element, A(1,2), holds the separator: quoted, as RFC 4180 does.

@@ -24,8 +24,9 @@ class CsvWriter final : public Writer {
     // Writes into `file` (an AtomicFile opened, renamed onto its target by close(); or a
     // StringOutput). `sep` is ',' (CSV) or
     // '\t' (TSV).
+    // `time_name` heads the TIME column (RENAME TIME=T: "T").
     CsvWriter(std::unique_ptr<io::Output> file, std::vector<std::string> columns, char sep = ',',
-              Source source = Source::Print);
+              Source source = Source::Print, const std::string& time_name = "TIME");
 
     void begin_run(const RunHeader& h) override;
     void row(double time, const std::vector<double>& values, RowKind kind) override;

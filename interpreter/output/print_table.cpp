@@ -27,7 +27,14 @@ void PrintTable::begin_run(const RunHeader& h) {
     rows_.clear();
     put(fmt::format("\nTIMER VARIABLES      {:<5} INTEGRATION       START TIME =     .0\n",
                     h.method));
-    put("    DELT         DELMIN     FINTIM      PRDEL      OUTDEL      DELMAX\n");
+    // "    DELT         DELMIN     FINTIM      PRDEL      OUTDEL      DELMAX": each name in its
+    // field, a longer (renamed) one followed by one blank.
+    std::string names = "    ";
+    constexpr std::size_t kWidth[] = {13, 11, 12, 11, 12, 0};
+    for (std::size_t k = 0; k < h.timer_names.size() && k < 6; ++k)
+        names += fmt::format("{:<{}}", h.timer_names[k],
+                             k == 5 ? 0 : std::max(kWidth[k], h.timer_names[k].size() + 1));
+    put(names + "\n");
     put(fmt::format("  {:<11} {:<10} {:<11} {:<11} {:<11} {:<11}\n", csmp_dformat(h.delt),
                     csmp_dformat(h.delmin), csmp_value(h.fintim), csmp_value(h.prdel),
                     csmp_value(h.outdel), csmp_value(h.delmax)));
@@ -43,12 +50,13 @@ void PrintTable::begin_run(const RunHeader& h) {
 
 void PrintTable::begin_rows(const RunHeader& h) {
     names_ = h.names;
+    time_name_ = h.time_name;
     transposed_ = names_.size() >= kTransposeAt;
     times_.clear();
     rows_.clear();
     if (transposed_) return;
 
-    std::string head = "  TIME        ";
+    std::string head = fmt::format("  {:<12}", time_name_);
     for (const auto& n : names_)
         head += fmt::format("{:>10}    ", n);
     put(head + "\n");
@@ -72,7 +80,7 @@ void PrintTable::row(double time, const std::vector<double>& values, RowKind kin
 
 void PrintTable::flush_transposed() {
     if (times_.empty()) return;
-    std::string line = fmt::format("\n  {:<8}", "TIME");
+    std::string line = fmt::format("\n  {:<8}", time_name_);
     for (double t : times_)
         line += field(t);
     put(line + "\n");

@@ -43,6 +43,7 @@ class PrintTable final : public Writer {
 
     ListingStream out_;
     std::vector<std::string> names_;
+    std::string time_name_ = "TIME"; // RunHeader::time_name
     bool transposed_ = false;
     bool label_runs_ = false;
     std::vector<double> times_;

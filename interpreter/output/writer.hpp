@@ -21,6 +21,10 @@ struct RunHeader {
     std::vector<std::string> recorded;
     std::vector<PlotRequest> plots;
     std::vector<std::string> prepar; // PREPAR variables (in the row with the others)
+    std::string time_name = "TIME";  // the TIME column's heading (RENAME TIME=T: "T")
+    // The timer heading's names, in the order of the values above (RENAME DELT=H: "H" first).
+    std::vector<std::string> timer_names = {"DELT",  "DELMIN", "FINTIM",
+                                            "PRDEL", "OUTDEL", "DELMAX"};
 };
 
 // What an output row is for. Rows come at every multiple of min(PRDEL, OUTDEL) (the larger is a

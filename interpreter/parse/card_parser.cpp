@@ -75,7 +75,6 @@ constexpr std::array kKeywords = {
 
 // Keywords of later stages of the language; named here so the message says what is missing.
 constexpr std::array kNotYetSupported = {
-    "RENAME",
     "CONTINUE",
     "DECK",
     "OVERLAY",

@@ -86,6 +86,7 @@ void run_stages(Translation* t, const std::string& source, const std::string& fi
     const auto expanded =
         cards::expand_includes(source, file, options.read, t->sink, options.limits.included_cards);
     t->deck = cards::read_cards(expanded.text, file, t->sink);
+    t->renames = cards::apply_renames(t->deck, t->sink);
     stage = "parsing the statements";
     auto cards = parse::parse_cards(t->deck, t->sink);
     stage = "reading the FORTRAN subprograms";

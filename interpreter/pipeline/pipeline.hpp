@@ -4,6 +4,7 @@
 
 #include "cards/card_reader.hpp"
 #include "cards/include.hpp"
+#include "cards/rename.hpp"
 #include "diag/diagnostics.hpp"
 #include "diag/limits.hpp"
 #include "fortran/subprogram.hpp"
@@ -37,6 +38,7 @@ struct Translation {
     std::map<std::string, double> set;          // the overrides it was translated with
     // Fixed steps land on every switching instant: --exact-samples or `*CSMP SAMPLES EXACT`.
     bool exact_samples = false;
+    cards::Renames renames; // RENAME: system name -> the deck's (cards/rename.hpp)
     // Compile mode: the library the programs' native code lives in (after `lowered`, so it is
     // unloaded first).
     std::optional<native::Compiled> native;
@@ -47,8 +49,8 @@ struct Translation {
 
 // What a translation may reach outside the deck text.
 struct Options {
-    cards::FileReader read; // INCLUDE files (default: none can be read)
-    bool fortran = false;   // --fortran: the deck's own FUNCTIONs even under *CSMP NATIVE
+    cards::FileReader read;     // INCLUDE files (default: none can be read)
+    bool fortran = false;       // --fortran: the deck's own FUNCTIONs even under *CSMP NATIVE
     bool exact_samples = false; // --exact-samples (TranslateOptions::exact_samples)
     std::map<std::string, double> set; // --set NAME=VALUE for every run (upper-case names)
     diag::Limits limits;               // budgets of translation and of every run
