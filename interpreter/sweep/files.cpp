@@ -1,5 +1,7 @@
 #include "sweep/files.hpp"
 
+#include <sys/stat.h>
+
 namespace csmp::sweep {
 
 namespace {
@@ -27,6 +29,11 @@ void begin_struct(output::MatWriter& mat, const char* name, const char* title,
     h.names = std::move(fields);
     mat.name_next_struct(name);
     mat.begin_run(h);
+}
+
+bool regular_file(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 } // namespace
@@ -113,8 +120,9 @@ bool Files::close(std::string& why) {
         const std::string& path = f == &csv_ ? names_.csv : names_.summary;
         if (!f->file->commit()) {
             first(f->file->error());
-        } else if (names_.shard) {
+        } else if (names_.shard && regular_file(path)) {
             // The record after the file: a file without one is a shard not (known) finished.
+            // (None for /dev/null or /dev/stdout, which merge cannot read back anyway.)
             ShardRecord r = *names_.shard;
             r.bytes = f->bytes;
             r.hash = f->hash.h;

@@ -247,11 +247,15 @@ head -n 3 s2.csv > cut2.csv; cp s2.csv.shard cut2.csv.shard
 $CSMP merge -o x.csv s1.csv cut2.csv s3.csv 2> cut.err || echo $? >> codes
 $CSMP merge -o x.csv s1.csv s2.csv 2> missing.err || echo $? >> codes
 $CSMP merge -o x.csv s1.csv s2.csv other3.csv 2> plans.err || echo $? >> codes
+$CSMP sweep d.csmp --set K=0.1:1:10 --shard 1/3 --csv /dev/null -q
+if [ -e /dev/null.shard ]; then echo made >> devnull; rm -f /dev/null.shard; fi
 rm s3.csv.shard
 $CSMP merge -o x.csv s1.csv s2.csv s3.csv 2> norecord.err || echo $? >> codes
 test ! -e x.csv
 )",
-        deck, {"s1.csv.shard", "cut.err", "missing.err", "plans.err", "norecord.err", "codes"});
+        deck,
+        {"s1.csv.shard", "cut.err", "missing.err", "plans.err", "norecord.err", "codes",
+         "devnull"});
     ASSERT_EQ(r.code, 0) << r.err;
     // 10 cases in 3 shards: [0,4), [4,7), [7,10).
     EXPECT_NE(r.files["s1.csv.shard"].find("shard 1/3\nplan-cases 10\n"), std::string::npos)
@@ -266,6 +270,7 @@ test ! -e x.csv
     EXPECT_NE(r.files["norecord.err"].find("cannot read 's3.csv.shard'"), std::string::npos)
         << r.files["norecord.err"];
     EXPECT_EQ(r.files["codes"], "65\n65\n65\n74\n");
+    EXPECT_EQ(r.files["devnull"], ""); // no record beside a file that is not a regular one
 }
 
 TEST(SweepChecks, DrawsThatCouldOverflowAreRefused) {
