@@ -27,7 +27,7 @@ if(EMSCRIPTEN)
   set(CSMP_BUILD_TESTS OFF)
   set(CSMP_WEB_INCLUDE ${CMAKE_BINARY_DIR}/host-include)
   file(MAKE_DIRECTORY ${CSMP_WEB_INCLUDE})
-  foreach(dir boost fmt nlohmann)
+  foreach(dir boost fmt nlohmann eigen3)
     if(NOT EXISTS /usr/include/${dir})
       message(FATAL_ERROR "/usr/include/${dir} is missing (tools/setup --web installs it)")
     endif()
@@ -38,6 +38,8 @@ if(EMSCRIPTEN)
     target_include_directories(${target} INTERFACE ${CSMP_WEB_INCLUDE})
   endforeach()
   target_compile_definitions(fmt::fmt INTERFACE FMT_HEADER_ONLY)
+  add_library(Eigen3::Eigen INTERFACE IMPORTED)
+  target_include_directories(Eigen3::Eigen INTERFACE ${CSMP_WEB_INCLUDE}/eigen3)
   # Spirit X3 reports expectation failures by throwing, and csmp catches its own errors: C++
   # exceptions on (emscripten's default aborts at the first throw): wasm's own exceptions
   # (Chrome 95, Firefox 100, Safari 15.2, node 17), a module 16% smaller and runs 25% faster
@@ -52,6 +54,8 @@ else()
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+# Eigen (Debian's libeigen3-dev, header-only): eigenvalues for control-law analysis.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 # Debian's libmatio-dev: the tests read csmp's --mat files back with it (csmp writes MAT v5
 # itself, so the program does not load matio and HDF5 at start-up).
@@ -126,9 +130,11 @@ add_subdirectory(models/fa18/schedules)
 
 # The library API (interpreter/api/csmp.hpp): what the CLI, the browser build and the Python
 # module call. It adds the bundled native modules and the writers a host asks for.
-file(GLOB CSMP_API_SOURCES CONFIGURE_DEPENDS interpreter/api/*.cpp interpreter/sweep/*.cpp)
+# Control-law analysis (interpreter/analysis, issue 26) stands beside the API it serves.
+file(GLOB CSMP_API_SOURCES CONFIGURE_DEPENDS interpreter/api/*.cpp interpreter/sweep/*.cpp
+  interpreter/analysis/*.cpp)
 add_library(csmp_api STATIC ${CSMP_API_SOURCES})
-target_link_libraries(csmp_api PUBLIC csmp_core fa18_schedules)
+target_link_libraries(csmp_api PUBLIC csmp_core fa18_schedules Eigen3::Eigen)
 
 if(EMSCRIPTEN)
   # csmp.js + csmp.wasm (web/wasm/README.md): the library API for the page's worker and node.

@@ -48,6 +48,10 @@ constexpr double kSameInstant = 1e-12;
 } // namespace csmp::run
 #include <vector>
 
+namespace csmp::analysis {
+class Frame; // control-law analysis evaluates single passes (analysis/frame.hpp)
+}
+
 namespace csmp::run {
 
 struct Failure {
@@ -149,6 +153,7 @@ class Simulator {
     [[nodiscard]] double value(const std::string& name) const { return v_[m_.slot(name)]; }
 
   private:
+    friend class analysis::Frame;
     struct Finish {
         lower::Slot var = 0;
         std::optional<lower::Slot> other;
