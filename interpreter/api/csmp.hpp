@@ -138,6 +138,7 @@ struct RunOptions {
     std::map<std::string, double> set;         // more overrides, after the translation's own
     const std::atomic<bool>* cancel = nullptr; // set it (from any thread) to stop the run
     std::optional<std::int64_t> loop_budget;   // default: Limits::loop_instructions
+    std::optional<int> max_reruns;             // CALL RERUN's budget; default: Limits::reruns
     // Called at output rows, at most about ten times a second: run, TIME, FINTIM.
     std::function<void(int run, double time, double fintim)> progress;
     // Runtime warnings as they happen (they are also in Result::messages).

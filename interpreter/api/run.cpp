@@ -87,6 +87,35 @@ std::string differences(const run::RunConfig& before, const run::RunConfig& now)
     return text;
 }
 
+// CALL RERUN: the run after `rc`, with the PARAMETER, CONSTANT and INCON values TERMINAL left
+// (read back from the run's slots), labelled "RERUN of run 2, K = .69315" by what changed.
+run::RunConfig rerun_of(const run::RunConfig& rc, const run::Simulator& sim,
+                        const lower::LoweredModel& m) {
+    run::RunConfig next = rc;
+    for (auto& [name, value] : next.data) {
+        if (m.slots.count(name)) value = sim.value(name);
+    }
+    next.family = "RERUN of run " + std::to_string(rc.number);
+    next.family = differences(rc, next);
+    return next;
+}
+
+// Where the deck says CALL RERUN (its first such card), for the budget's error.
+diag::Diagnostic at_rerun_card(const cards::Deck& deck, std::string message) {
+    for (const auto& st : deck.statements) {
+        std::string squeezed;
+        for (char c : st.text) {
+            if (!std::isspace(static_cast<unsigned char>(c)))
+                squeezed += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        }
+        if (squeezed.rfind("CALLRERUN", 0) == 0) {
+            const auto at = st.loc(st.text.find_first_not_of(" \t"));
+            return {diag::Severity::Error, at, std::move(message), deck.card(at.line)};
+        }
+    }
+    return {diag::Severity::Error, {}, std::move(message), ""};
+}
+
 std::string upper(std::string s) {
     for (auto& c : s)
         c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -219,7 +248,7 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
         const output::ListingStream to = o.listing_stream ? output::ListingStream(o.listing_stream)
                                                           : output::ListingStream(&r.listing);
         auto listing = std::make_unique<output::Listing>(to);
-        listing->label_runs(runs->size() > 1);
+        listing->label_runs(runs->size() > 1 || t.lowered.slots.count(lower::kRerunFlag));
         owned.push_back(std::move(listing));
     }
     std::vector<std::vector<std::string>> lists;
@@ -262,7 +291,15 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
     sim.set_loop_budget(o.loop_budget.value_or(t.limits.loop_instructions));
     sim.set_locate_finish(o.locate_finish);
 
-    for (const auto& rc : *runs) {
+    // CALL RERUN: a run whose TERMINAL asked for another is followed by its rerun, and the runs
+    // planned after it are numbered after the rerun (RUN column, listing, Result::runs).
+    const bool can_rerun = t.lowered.slots.count(lower::kRerunFlag) > 0;
+    const int max_reruns = o.max_reruns.value_or(t.limits.reruns);
+    int reruns = 0;
+    std::vector<run::RunConfig> queue(runs->begin(), runs->end());
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+        queue[k].number = static_cast<int>(k) + 1;
+        const run::RunConfig rc = queue[k]; // a copy: a rerun is inserted after it
         if (o.cancel && o.cancel->load()) {
             r.status = RunStatus::Interrupted;
             break;
@@ -331,6 +368,24 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
             r.status = RunStatus::Failed;
             r.exit_code = 70;
             break;
+        }
+        if (can_rerun && sim.value(lower::kRerunFlag) != 0.0) {
+            if (reruns == max_reruns) {
+                const auto d = at_rerun_card(
+                    t.deck, "run " + std::to_string(rc.number) + ": CALL RERUN asked for rerun " +
+                                std::to_string(reruns + 1) + ", past the budget of " +
+                                std::to_string(max_reruns) +
+                                " reruns (--max-reruns N): the search in TERMINAL did not end; "
+                                "test for convergence before CALL RERUN");
+                r.failure = api::to_message(d, t.sink);
+                r.messages.push_back(*r.failure);
+                r.status = RunStatus::Failed;
+                r.exit_code = 70;
+                break;
+            }
+            ++reruns;
+            queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                         rerun_of(rc, sim, t.lowered));
         }
     }
     // Every result is completed (a file renamed onto its name), after a failed or interrupted

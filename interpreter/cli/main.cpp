@@ -79,6 +79,7 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
     if (isatty(fileno(stderr))) options.progress_tty = stderr;
     options.cancel = &g_stop;
     options.loop_budget = how.limits.loop_instructions;
+    options.max_reruns = how.limits.reruns;
     options.locate_finish = files.locate_finish;
     // A run's warnings as they happen (function generators out of range); the rest after it.
     std::multiset<std::string> shown_live; // printed as they happened: not again after the run
@@ -322,6 +323,10 @@ int main(int argc, char** argv) {
     merge->add_option("FILES", merge_inputs, "the shards' --csv (or --summary) files")->required();
 
     std::vector<std::string> modules;
+    run->add_option("--max-reruns", how.limits.reruns,
+                    "reruns CALL RERUN may ask for before the run is stopped (default 1000)")
+        ->type_name("N")
+        ->check(CLI::NonNegativeNumber);
     for (auto* sub : {run, fn, trace, sweep}) {
         sub->add_option("--loop-budget", how.limits.loop_instructions,
                         "instructions one pass may spend in procedural and FORTRAN loops before "

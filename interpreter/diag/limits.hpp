@@ -37,6 +37,9 @@ struct Limits {
     // count the instructions they repeat): about 2.5 s on this project's 2-core machine. A pass
     // past it is taken for an endless loop (GO TO 10 back to itself) and ends the run.
     std::int64_t loop_instructions = 2'000'000'000;
+    // Reruns CALL RERUN may ask for in one `csmp run` (all its runs together): a search in
+    // TERMINAL that never converges ends at this with an error naming the CALL RERUN card.
+    int reruns = 1000;
     // Diagnostics kept (and shown) in full; past them only counted ("... and 9,970 more").
     std::size_t diagnostics = 200;
 };

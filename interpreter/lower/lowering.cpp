@@ -706,6 +706,14 @@ class Lowerer {
             sl.emit_instr({Op::Debug, 0, count, nk, tk});
             return;
         }
+        if (st.target.id == "RERUN" && !scope_ && !deck_subroutine("RERUN")) {
+            // TERMINAL's request for another run: a flag the run loop reads after TERMINAL
+            // (0 at every run's start, as every variable without a value).
+            auto it = out_.slots.find(kRerunFlag);
+            const Slot flag = it != out_.slots.end() ? it->second : fresh(kRerunFlag);
+            sl.emit_instr({Op::Mov, 0, flag, constant(1.0), 0});
+            return;
+        }
         auto f = deck_subroutine(st.target.id);
         if (!f) {
             error_at(s, st, "no SUBROUTINE " + st.target.id + " in the deck");

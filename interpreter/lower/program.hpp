@@ -168,6 +168,10 @@ enum SystemSlot : Slot {
     kFirstFreeSlot
 };
 
+// The slot CALL RERUN sets to 1 in TERMINAL (a name no deck can write): the run loop reads it
+// after TERMINAL (api/run.cpp).
+inline constexpr const char* kRerunFlag = "RERUN#REQUESTED";
+
 // Disassembly, for `csmp sort --code` and tests.
 std::string disassemble(const Program& p);
 

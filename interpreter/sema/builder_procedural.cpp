@@ -4,17 +4,6 @@
 
 namespace csmp::sema::detail {
 
-// The system subroutines CSMP's run-time offered to procedural code that csmp lacks (it has
-// DEBUG): what each is, or nullptr for any other name. The sources name only RERUN.
-static const char* csmp_system_subroutine(const std::string& n) {
-    static const std::map<std::string, const char*> known = {
-        {"RERUN", "CSMP's request, from TERMINAL, for another run with the values TERMINAL "
-                  "computed (for reruns use a multi-valued PARAMETER or END cards)"},
-    };
-    auto it = known.find(n);
-    return it == known.end() ? nullptr : it->second;
-}
-
 // NOSORT ... SORT: procedural code kept in its written place. It is one node of the sort
 // whose first output is a generated name (as CSMP III lists it); every statement written
 // before it in the section is among its inputs, and it is among the inputs of every
@@ -200,16 +189,20 @@ void ModelBuilder::check_call_statement(const ProceduralBlock& block,
             sink_.error(loc, "CALL DEBUG(N, T): dump N passes from TIME T on", text);
         return;
     }
+    // CALL RERUN (csmp-language.md §1.1): TERMINAL asks for another run (api/run.cpp), unless
+    // the deck has a SUBROUTINE of that name.
+    if (n == "RERUN" && !subroutines_.count(n)) {
+        if (block.name != "TERMINAL")
+            sink_.error(loc,
+                        "\"CALL RERUN\" CAN ONLY BE USED IN A TERMIN SEGMENT: it asks, at the "
+                        "end of a run, for another run with the values TERMINAL left",
+                        text);
+        else if (!st.args.empty())
+            sink_.error(loc, "CALL RERUN takes no arguments", text);
+        return;
+    }
     auto s = subroutines_.find(n);
     if (s == subroutines_.end()) {
-        if (const char* what = csmp_system_subroutine(n)) {
-            sink_.error(loc,
-                        "CALL " + n + " is " + what +
-                            "; csmp does not support it (no SUBROUTINE of the deck is named " + n +
-                            ")",
-                        text);
-            return;
-        }
         sink_.error(loc,
                     "no SUBROUTINE " + n + " in the deck (subprograms go after STOP)" +
                         (functions_.count(n) ? "; " + n + " is a FUNCTION" : ""),

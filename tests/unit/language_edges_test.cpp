@@ -253,18 +253,6 @@ TEST(GridTimes, FintimIsTheLastTickAsWritten) {
 
 // ---- diagnostics users met ----------------------------------------------------------------
 
-TEST(Diagnostics, CallRerunIsNotSupportedAndSaysSo) {
-    auto r = run_cli("check", "X = INTGRL(0.0, 1.0)\nTERMINAL\n      CALL RERUN\n"
-                              "TIMER FINTIM=1.0\nEND\nSTOP\n");
-    EXPECT_EQ(r.code, 65);
-    EXPECT_NE(r.err.find("d.csmp:3:12: error: CALL RERUN is CSMP's request, from TERMINAL, for "
-                         "another run"),
-              std::string::npos)
-        << r.err;
-    EXPECT_NE(r.err.find("csmp does not support it"), std::string::npos);
-    EXPECT_EQ(r.err.find("no SUBROUTINE RERUN in the deck"), std::string::npos);
-}
-
 TEST(Diagnostics, FortranOutsideProceduralCodeSaysWhereItBelongs) {
     auto r = run_cli("check", "X = INTGRL(0.0, 1.0)\nIF (X .GT. 1.0) Y = 2.0\n      GO TO 10\n"
                               "CALL FOO(X)\nTIMER FINTIM=1.0\nEND\n");
