@@ -300,6 +300,18 @@ Trace trace_run(const pipeline::Translation& t, const TraceOptions& options) {
         out.error = "the deck has no run (no END card with data)";
         return out;
     }
+    // A trace is held whole (its columns are as wide as their widest value), so its length is
+    // bounded: about 100 bytes a variable a pass. A later window is reached with `from`.
+    if (!std::isfinite(options.from)) {
+        out.error = fmt::format("--from must be a finite TIME, not {}", options.from);
+        return out;
+    }
+    if (options.passes > kMaxTracePasses) {
+        out.error = fmt::format("a trace shows at most {} passes, not {}; start it later with "
+                                "--from T to see a later window",
+                                kMaxTracePasses, options.passes);
+        return out;
+    }
     const run::RunConfig& rc = t.runs.front();
     out.run = rc.number;
     out.rejections_marked = !rc.method->cvode();

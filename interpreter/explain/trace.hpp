@@ -18,6 +18,9 @@
 
 namespace csmp::explain {
 
+// The longest trace: a million passes, about 100 MB of text with ten variables.
+constexpr std::size_t kMaxTracePasses = 1000000;
+
 struct TraceOptions {
     double from = 0.0;       // record from the first point (not a stage) at or after this TIME
     std::size_t passes = 20; // at most this many records
