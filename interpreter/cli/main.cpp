@@ -4,6 +4,7 @@
 #include "api/csmp.hpp"
 #include "api/explain.hpp"
 #include "api/output_volume.hpp"
+#include "cli/analysis_command.hpp"
 #include "cli/common.hpp"
 #include "cli/output_checks.hpp"
 #include "cli/sweep_command.hpp"
@@ -38,6 +39,8 @@ struct RunFiles {
     std::string prepar; // PREPAR's data set; "" = DECK's stem + ".prepar.csv"
     bool stats = false;
     bool locate_finish = false;
+    bool stepinfo = false;    // --stepinfo: step metrics after the listing
+    double stepinfo_from = 0; // --from T0
 };
 
 std::string stats_line(const csmp::RunData& r) {
@@ -69,7 +72,7 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
     options.listing_text = false;
     options.listing_stream = stdout; // the listing as it is made
     options.csv_text = false;
-    options.columns = false;
+    options.columns = files.stepinfo;
     options.csv_file = files.csv;
     options.tsv_file = files.tsv;
     options.mat_file = files.mat;
@@ -111,6 +114,7 @@ int run_command(const std::string& path, const Loading& how, const RunFiles& fil
     if (!result.interrupted_at.empty())
         std::fprintf(stderr, "csmp: interrupted: %s; the output so far is written\n",
                      result.interrupted_at.c_str());
+    if (files.stepinfo) print_step_info(result, files.stepinfo_from, stdout);
     code = result.exit_code;
     if (auto why = csmp::io::stream_error(stdout, "standard output"); !why.empty()) {
         std::fprintf(stderr, "csmp: error: %s\n", why.c_str());
@@ -218,6 +222,11 @@ int main(int argc, char** argv) {
                   "else c++; cached in CSMP_CACHE_DIR or ~/.cache/csmp/native) and run it as "
                   "native code: the same output, faster; interpreted, with a warning, when it "
                   "cannot be compiled");
+    run->add_flag("--stepinfo", files.stepinfo,
+                  "after the listing, print python-control's step_info of every PRINT variable "
+                  "(docs/analysis.md)");
+    run->add_option("--from", files.stepinfo_from, "--stepinfo: measure from TIME T0 on")
+        ->type_name("T0");
     run->add_flag("--stats", files.stats,
                   "print per run: method, steps taken and rejected, passes, wall time");
     run->add_option("--set", sets,
@@ -322,6 +331,7 @@ int main(int argc, char** argv) {
     merge->add_option("--output,-o", merge_output, "the merged file")->required();
     merge->add_option("FILES", merge_inputs, "the shards' --csv (or --summary) files")->required();
 
+    csmp::cli::AnalysisCommands analysis(app); // linearize, margins
     std::vector<std::string> modules;
     run->add_option("--max-reruns", how.limits.reruns,
                     "reruns CALL RERUN may ask for before the run is stopped (default 1000)")
@@ -413,6 +423,7 @@ int main(int argc, char** argv) {
     if (*run) return run_command(deck, how, files, paths);
     if (*sweep) return csmp::cli::sweep_command(sweep_args, how, paths);
     if (*merge) return csmp::cli::merge_command(merge_output, merge_inputs);
+    if (analysis.chosen()) return analysis.run(how);
 
     how.show_notes = static_cast<bool>(*check);
     trace_options.variables = trace_vars;
