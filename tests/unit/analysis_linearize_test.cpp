@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -89,6 +91,38 @@ TEST(AnalysisLinearize, NonlinearJacobianAtTime) {
         expect_matrix(a.lin.D, {{1}}, "D");
         expect_near_rel(a.lin.residual[0], -1 / ((1 + t) * (1 + t)), "x' = -x^2");
     }
+}
+
+// procedure.csmp: E = 1 - X, V = G*E limited to 10 by IF/GO TO in a PROCEDURE, W = 2V, X' = W.
+// The overrides inserted after E's statement and after the PROCEDURE (whose GO TO 20 lands on
+// its last statement) must keep every jump on its instruction (without that this test fails).
+// At TIME 0, X = 0: E = 1, V = G.
+TEST(AnalysisLinearize, ProcedureWithJumpsOnThePath) {
+    const auto a = csmp::linearize(load("procedure.csmp"), {{"E", "V"}, {"W", "V"}, {}, 0.0});
+    ASSERT_EQ(a.error, "");
+    const auto& l = a.lin;
+    expect_matrix(l.A, {{-6}}, "A"); // dX'/dX = 2 G (-1)
+    expect_matrix(l.B, {{6, 2}}, "B");
+    expect_matrix(l.C, {{-6}, {-3}}, "C");
+    expect_matrix(l.D, {{6, 2}, {3, 1}}, "D");
+    // G = 30 saturates V at 10: E reaches nothing there, V still does.
+    csmp::TranslateOptions o;
+    o.read_disk = true;
+    o.set["G"] = 30;
+    const auto text = [] {
+        std::ifstream f(kDir + "procedure.csmp");
+        std::stringstream s;
+        s << f.rdbuf();
+        return s.str();
+    }();
+    const auto saturated = csmp::Model::translate(text, kDir + "procedure.csmp", o);
+    ASSERT_TRUE(saturated.ok()) << saturated.messages_text();
+    EXPECT_NE(csmp::linearize(saturated, {{"E"}, {"W"}, {}, 0.0}).error.find("reaches no state"),
+              std::string::npos);
+    const auto v = csmp::linearize(saturated, {{"V"}, {"W"}, {}, 0.0});
+    ASSERT_EQ(v.error, "");
+    expect_matrix(v.lin.A, {{0}}, "A saturated");
+    expect_matrix(v.lin.B, {{2}}, "B saturated");
 }
 
 TEST(AnalysisLinearize, BadRequestsAreRefusedByName) {
