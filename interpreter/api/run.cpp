@@ -237,8 +237,12 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
     std::vector<run::RunConfig> labelled;
     if (runs->size() > 1) {
         labelled = *runs;
-        for (std::size_t k = 1; k < labelled.size(); ++k)
+        for (std::size_t k = 1; k < labelled.size(); ++k) {
             labelled[k].family = differences((*runs)[k - 1], (*runs)[k]);
+            if (labelled[k].continues) // "CONTINUE, K = 2.0000": it goes on from the run before
+                labelled[k].family =
+                    "CONTINUE" + (labelled[k].family.empty() ? "" : ", " + labelled[k].family);
+        }
         runs = &labelled;
     }
 
@@ -369,7 +373,15 @@ Result run_translation(const pipeline::Translation& t, const RunOptions& o) {
             r.exit_code = 70;
             break;
         }
-        if (can_rerun && sim.value(lower::kRerunFlag) != 0.0) {
+        if (can_rerun && rc.continues && sim.value(lower::kRerunFlag) != 0.0) {
+            // A continued run cannot be run again from TIME 0: CSMP cancels the request.
+            const auto d = at_rerun_card(
+                t.deck, "run " + std::to_string(rc.number) +
+                            ": CALL RERUN is ignored in a run that CONTINUE started (RERUN FROM "
+                            "TERMIN CANCELED FOR CONTIN RUN)");
+            r.messages.push_back(
+                api::to_message({diag::Severity::Warning, d.loc, d.message, d.card}, t.sink));
+        } else if (can_rerun && sim.value(lower::kRerunFlag) != 0.0) {
             if (reruns == max_reruns) {
                 const auto d = at_rerun_card(
                     t.deck, "run " + std::to_string(rc.number) + ": CALL RERUN asked for rerun " +

@@ -232,6 +232,7 @@ std::string pass_description(const run::PassInfo& info, const std::string& metho
     case run::PassKind::Solver: return method + " evaluation";
     case run::PassKind::LeftLimit: return "left limit";
     case run::PassKind::RightLimit: return "right limit";
+    case run::PassKind::Resumed: return "CONTINUE start";
     case run::PassKind::Terminal: return "TERMINAL";
     }
     return {};
@@ -283,6 +284,10 @@ std::string pass_kind_meaning(run::PassKind kind, const std::string& method) {
                " h (h the next step), so that stage 1 of the step from t0 sees the inputs after "
                "the switch (their right limit) instead of the accepted point's, computed before "
                "it.";
+    case run::PassKind::Resumed:
+        return "KEEP=0: where a CONTINUE run starts (the TIME the run before ended), with the new "
+               "data: no INITIAL, no initial conditions; the run before took this instant's "
+               "samples.";
     case run::PassKind::Terminal: return "the TERMINAL section, once, after the last pass.";
     }
     return {};

@@ -25,8 +25,8 @@ void PrintTable::begin_run(const RunHeader& h) {
     transposed_ = names_.size() >= kTransposeAt;
     times_.clear();
     rows_.clear();
-    put(fmt::format("\nTIMER VARIABLES      {:<5} INTEGRATION       START TIME =     .0\n",
-                    h.method));
+    put(fmt::format("\nTIMER VARIABLES      {:<5} INTEGRATION       START TIME = {:>6}\n", h.method,
+                    h.start_time == 0 ? ".0" : csmp_value(h.start_time)));
     // "    DELT         DELMIN     FINTIM      PRDEL      OUTDEL      DELMAX": each name in its
     // field, a longer (renamed) one followed by one blank.
     std::string names = "    ";

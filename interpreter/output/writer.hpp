@@ -14,6 +14,7 @@ struct RunHeader {
     int run = 1;
     std::string method;
     double delt = 0, delmin = 0, fintim = 0, prdel = 0, outdel = 0, delmax = 0;
+    double start_time = 0; // a CONTINUE run starts where the run before ended
     std::string title;
     std::string family;             // "K=0.5" in a multi-valued PARAMETER family, else empty
     std::vector<std::string> names; // PRINT variables, in PRINT order

@@ -36,6 +36,9 @@ constexpr std::array kKeywords = {
     Keyword{"NOSORT", nullptr, CardKind::Nosort, Body::None},
     Keyword{"SORT", nullptr, CardKind::Sort, Body::None},
     Keyword{"END", nullptr, CardKind::End, Body::None},
+    // CONTINUE in END's place (after the first END): the run goes on from the last one's final
+    // state (sema/builder_data.cpp). Inside TERMINAL and procedural code it is FORTRAN's.
+    Keyword{"CONTINUE", "CONTIN", CardKind::End, Body::None},
     Keyword{"STOP", nullptr, CardKind::Stop, Body::None},
     Keyword{"ENDJOB", nullptr, CardKind::Endjob, Body::None},
     Keyword{"PARAMETER", "PARAM", CardKind::Parameter, Body::Data},
@@ -75,7 +78,6 @@ constexpr std::array kKeywords = {
 
 // Keywords of later stages of the language; named here so the message says what is missing.
 constexpr std::array kNotYetSupported = {
-    "CONTINUE",
     "DECK",
     "OVERLAY",
 };
@@ -189,8 +191,9 @@ class CardParser {
         ast::Card card;
         card.statement = index;
         // IF, GO TO, DO, CALL, WRITE, FORMAT among the sorted statements.
-        if (is_fortran_statement(t) && std::find(kNotYetSupported.begin(), kNotYetSupported.end(),
-                                                 word) == kNotYetSupported.end()) {
+        if (is_fortran_statement(t) && word != "CONTINUE" &&
+            std::find(kNotYetSupported.begin(), kNotYetSupported.end(), word) ==
+                kNotYetSupported.end()) {
             const std::string what = word == "GO"
                                          ? std::string("GO TO")
                                          : word.substr(0, word.find_first_of("0123456789"));
@@ -477,7 +480,8 @@ const Keyword* control_card_in_procedure(const std::string& t) {
     const std::string word = first_word(t);
     const std::size_t next = skip_blanks(t, skip_blanks(t, 0) + word.size());
     if (next < t.size() && (t[next] == '=' || t[next] == ',' || t[next] == '(')) return nullptr;
-    if (word == "END" || word == "STOP" || word == "COMMON") return nullptr;
+    // (CONTINUE there is FORTRAN's statement, not the control card.)
+    if (word == "END" || word == "STOP" || word == "COMMON" || word == "CONTINUE") return nullptr;
     const Keyword* k = find_keyword(word);
     if (!k || k->kind == CardKind::Endpro || k->kind == CardKind::Endmac) return nullptr;
     return k;

@@ -156,6 +156,16 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             acc.data[d.name] = d.values.front();
             if (d.multi && !family && !overrides.count(d.name)) family = &d;
         }
+        // A continued run is one run: a multi-valued PARAMETER gives it its last value.
+        if (block.continues && family) {
+            sink.warning(family->loc,
+                         "CONTINUE makes one run: " + family->name + " takes the last of its " +
+                             std::to_string(family->values.size()) +
+                             " values (ONLY LAST VALUE OF FAMILY USED FOR CONTIN RUN)",
+                         family->card);
+            acc.data[family->name] = family->values.back();
+            family = nullptr;
+        }
         for (const auto& [name, value] : overrides) {
             if (acc.data.count(name)) acc.data[name] = value;
         }
@@ -241,6 +251,35 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             continue;
         }
         if (follow_on) continue;
+        // CONTINUE: FINTIM is where the continued run ends, after where the last one ended.
+        if (block.continues && !runs.empty() && !(timing.fintim > runs.back().timing.fintim)) {
+            sink.error(block.end.loc,
+                       "CONTINUE: FINTIM=" + output::exact(timing.fintim) +
+                           " is not after the end of the run it continues (FINTIM=" +
+                           output::exact(runs.back().timing.fintim) +
+                           "); FINTIM is the absolute TIME at which the continued run ends",
+                       block.end.card);
+            ++number;
+            continue;
+        }
+        // A fixed-step continuation of a run that ends at its FINTIM (no FINISH) must start on
+        // its own grid n*DELT; a FINISH end is checked when the run gets there (Simulator::run).
+        if (block.continues && !runs.empty() && runs.back().finish.empty() &&
+            method->kind == StepKind::Fixed && !method->cvode()) {
+            const double start = runs.back().timing.fintim;
+            const double n = std::round(start / timing.delt);
+            if (std::fabs(n * timing.delt - start) > 1e-9 * timing.delt) {
+                sink.error(block.end.loc,
+                           "CONTINUE: the run before ends at TIME=" + output::exact(start) +
+                               ", which is not a step of DELT=" + output::exact(timing.delt) +
+                               " (METHOD " + std::string(method->name) +
+                               " takes fixed steps n*DELT); give a DELT that divides it, or "
+                               "use a variable-step method",
+                           block.end.card);
+                ++number;
+                continue;
+            }
+        }
 
         const std::size_t values = family ? family->values.size() : 1;
         const double rows = diag::output_rows(timing.fintim, std::min(timing.prdel, timing.outdel));
@@ -286,6 +325,7 @@ std::vector<RunConfig> plan_runs(const sema::Model& model, diag::Sink& sink,
             rc.plots = acc.plots;
             rc.range = acc.range;
             rc.prepar = acc.prepar;
+            rc.continues = block.continues;
 
             if (family) {
                 rc.data[family->name] = family->values[k];

@@ -41,6 +41,9 @@ struct RunConfig {
     std::vector<output::PlotRequest> plots;            // OUTPUT / PRTPLT
     std::vector<std::string> range;                    // RANGE
     std::vector<std::string> prepar;                   // PREPAR
+    // CONTINUE: this run goes on from the final state of the run before it (TIME, integrators,
+    // memory blocks), without INITIAL; timing.fintim is its absolute end time.
+    bool continues = false;
 };
 
 // Applies the TIMER rules (csmp-language.md §4.1 rules 1-7). Returns an error text, or "".

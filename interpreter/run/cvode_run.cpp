@@ -87,8 +87,8 @@ void Simulator::run_without_states(const RunConfig& rc, const std::vector<output
                                    Outcome& out, output::RunEnd& end) {
     const Timing& t = rc.timing;
     const OutputClock clock(t);
-    long next_tick = 1;
-    double time = 0.0;
+    long next_tick = first_tick_;
+    double time = start_time_;
     while (time < t.fintim) {
         const double tick = clock.time(next_tick);
         const double target = std::min(tick, next_event(time, tick, t.delmax));
@@ -116,7 +116,8 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
     read_states(y_);
     // DELAY's P/N caps CVODE's steps as it does RKS's (its value at TIME 0: CVODE takes one
     // maximum for the run).
-    if (auto why = solver.start(0.0, y_.data(), static_cast<int>(finish_.size()), t.delmin,
+    // A continued run (CONTINUE) starts CVODE again from its start: a fresh history, order 1.
+    if (auto why = solver.start(start_time_, y_.data(), static_cast<int>(finish_.size()), t.delmin,
                                 step_cap(t.delmax), t.first_step);
         !why.empty()) {
         const auto& st = m_.statements[m_.states.front().statement];
@@ -134,8 +135,8 @@ void Simulator::run_cvode(const RunConfig& rc, const std::vector<output::Writer*
         }
     } counters{*this, solver};
 
-    long next_tick = 1;
-    double time = 0.0;
+    long next_tick = first_tick_;
+    double time = start_time_;
     while (time < t.fintim) {
         const double tick = clock.time(next_tick);
         const double event = next_event(time, tick, t.delmax);

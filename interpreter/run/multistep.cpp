@@ -16,13 +16,14 @@ void Simulator::run_adams(const RunConfig& rc, const std::vector<output::Writer*
     const Timing& t = rc.timing;
     const std::size_t n = y0_.size();
     const OutputClock clock(t);
-    const FixedGrid grid(t, clock);
+    const FixedGrid grid(t, clock, start_time_);
     std::vector<double>& f_prev = hist_f_[0];
-    for (long s = 1; s <= grid.steps; ++s) {
+    // A continued run (CONTINUE) starts the method again: a Heun step from its start.
+    for (long s = grid.first + 1; s <= grid.steps; ++s) {
         const double t0 = v_[lower::kTimeSlot];
         remember_point();
         read_states(y0_);
-        if (s == 1) {
+        if (s == grid.first + 1) {
             rk_stages(*rc.method->tableau, t0, t.delt, k_); // leaves f(n) in k_[0]
         } else {
             read_derivs(k_[0]);
@@ -58,8 +59,9 @@ void Simulator::run_milne(const RunConfig& rc, const std::vector<output::Writer*
     double history_step = 0.0;
     int history = 0; // points in hist_* taken with history_step (the newest last)
     double worst = 0.0;
-    long next_print = 1;
-    double time = 0.0;
+    // A continued run (CONTINUE) starts with an empty history: RK4 steps start it again.
+    long next_print = first_tick_;
+    double time = start_time_;
     auto push_point = [&]() {
         std::rotate(hist_y_.begin(), hist_y_.begin() + 1, hist_y_.end());
         std::rotate(hist_f_.begin(), hist_f_.begin() + 1, hist_f_.end());

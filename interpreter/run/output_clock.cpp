@@ -16,6 +16,16 @@ double OutputClock::time(long k) const {
     return grid_.at(k);
 }
 
+long OutputClock::first_tick_after(double start) const {
+    const double slack = 1e-9 * h_;
+    long k = std::max(1L, static_cast<long>(std::floor(start / h_)));
+    while (k > 1 && time(k - 1) > start + slack)
+        --k;
+    while (k < last_ && time(k) <= start + slack)
+        ++k;
+    return k;
+}
+
 output::RowKind OutputClock::kind(long k) const {
     if (k >= last_) return {true, true};
     return {k % print_every_ == 0, k % output_every_ == 0};

@@ -20,6 +20,9 @@ class OutputClock {
     [[nodiscard]] long last_tick() const { return last_; }
     // TIME of tick k (k <= last_tick()).
     [[nodiscard]] double time(long k) const;
+    // The first tick after `start` (a continued run's start TIME): ticks within 1e-9 of an
+    // interval of it are behind it (it printed there).
+    [[nodiscard]] long first_tick_after(double start) const;
     // What the row at tick k is for; the last tick is both.
     [[nodiscard]] output::RowKind kind(long k) const;
     // kind(k) when a step has landed on tick k, else no row.

@@ -104,7 +104,12 @@ void Simulator::read_derivs(std::vector<double>& k) const {
 }
 
 void Simulator::start(const RunConfig& rc) {
-    std::copy(m_.initial_values.begin(), m_.initial_values.end(), v_.begin());
+    // A continued run keeps every slot of the run before (states, memory cells, TIME); the
+    // data and TIMER values below are its own.
+    if (!rc.continues) std::copy(m_.initial_values.begin(), m_.initial_values.end(), v_.begin());
+    start_time_ = rc.continues ? v_[lower::kTimeSlot] : 0.0;
+    first_tick_ = rc.continues ? OutputClock(rc.timing).first_tick_after(start_time_) : 1;
+    if (rc.continues && m_.has(lower::kRerunFlag)) v_[m_.slot(lower::kRerunFlag)] = 0.0;
     debug_.reset(); // made at the first CALL DEBUG dump of the run (it indexes every name)
     debug_data_.clear();
     for (const auto& [name, value] : rc.data)
@@ -121,7 +126,7 @@ void Simulator::start(const RunConfig& rc) {
     v_[lower::kOutdelSlot] = t.outdel;
     v_[lower::kDelminSlot] = t.delmin;
     v_[lower::kDelmaxSlot] = t.delmax;
-    v_[lower::kTimeSlot] = 0.0;
+    v_[lower::kTimeSlot] = start_time_;
     v_[lower::kKeepSlot] = 0.0;
     stats_ = {};
     observer_stop_ = false;
@@ -407,9 +412,10 @@ void Simulator::rk_stages(const Tableau& tab, double t0, double h,
     }
 }
 
-Simulator::FixedGrid::FixedGrid(const Timing& timing, const OutputClock& output_clock)
+Simulator::FixedGrid::FixedGrid(const Timing& timing, const OutputClock& output_clock, double start)
     : t(timing), clock(output_clock), steps(std::lround(timing.fintim / timing.delt)),
-      stride(std::max(1L, std::lround(output_clock.interval() / timing.delt))) {}
+      stride(std::max(1L, std::lround(output_clock.interval() / timing.delt))),
+      first(start > 0 ? std::lround(start / timing.delt) : 0) {}
 
 double Simulator::FixedGrid::time(long n) const {
     if (n == steps) return t.fintim;
@@ -432,6 +438,7 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
     head.delt = rc.timing.delt;
     head.delmin = rc.timing.delmin;
     head.fintim = rc.timing.fintim;
+    head.start_time = start_time_;
     head.prdel = rc.timing.prdel;
     head.outdel = rc.timing.outdel;
     head.delmax = rc.timing.delmax;
@@ -445,18 +452,39 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
         w->begin_run(head);
     steps_wanted_ = output::wants_steps(writers); // asked once per run, not every step
 
-    execute_section(m_.initial, true);
-    if (observer_) observe(PassKind::Initial, 0.0, false, 0);
-    execute_section(m_.ic, true);
-    pass(0.0, false, PassKind::First);
-    // Again after the initialisation pass, for initial conditions that DYNAMIC computes
-    // (`Y0 = 2.0*A`, `Y = INTGRL(Y0, ...)`); the same values for those from data or INITIAL.
-    execute_section(m_.ic, true);
-    pass(0.0, true, PassKind::Accepted);
     output::RunEnd end;
+    if (rc.continues) {
+        // CONTINUE: no INITIAL, no initial conditions. One KEEP=0 pass at the start TIME gives
+        // the derivatives and outputs under the new data (the run before has taken this
+        // instant's samples in its last KEEP=1 pass: they are not taken twice).
+        pass(start_time_, false, PassKind::Resumed);
+        if (rc.method->kind == StepKind::Fixed && rc.method->scheme != Scheme::CvodeBdf &&
+            rc.method->scheme != Scheme::CvodeAdams) {
+            const double n = std::round(start_time_ / rc.timing.delt);
+            if (!same_instant(n * rc.timing.delt, start_time_)) {
+                out.failure = Failure{{},
+                                      "",
+                                      fmt::format("CONTINUE: the run before ended at TIME={}, "
+                                                  "which is not a step of DELT={} (METHOD {} "
+                                                  "takes fixed steps n*DELT); give a DELT that "
+                                                  "divides it, or use a variable-step method",
+                                                  start_time_, rc.timing.delt, rc.method->name)};
+                end.failed = true;
+            }
+        }
+    } else {
+        execute_section(m_.initial, true);
+        if (observer_) observe(PassKind::Initial, 0.0, false, 0);
+        execute_section(m_.ic, true);
+        pass(0.0, false, PassKind::First);
+        // Again after the initialisation pass, for initial conditions that DYNAMIC computes
+        // (`Y0 = 2.0*A`, `Y = INTGRL(Y0, ...)`); the same values for those from data or INITIAL.
+        execute_section(m_.ic, true);
+        pass(0.0, true, PassKind::Accepted);
+    }
     for (auto& f : finish_)
         f.side = 2;
-    if (keep_going(0.0, {true, true}, writers, out, end)) {
+    if (!end.failed && keep_going(start_time_, {true, true}, writers, out, end)) {
         switch (rc.method->scheme) {
         case Scheme::AdamsBashforth2: run_adams(rc, writers, out, end); break;
         case Scheme::Milne: run_milne(rc, writers, out, end); break;
@@ -478,7 +506,7 @@ Outcome Simulator::run(const RunConfig& rc, const std::vector<output::Writer*>& 
         if (observer_) observe(PassKind::Terminal, v_[lower::kTimeSlot], false, 0);
         if (runtime_fault(v_[lower::kTimeSlot], out)) end.failed = true;
     }
-    end.start_time = 0.0;
+    end.start_time = start_time_;
     end.end_time = v_[lower::kTimeSlot];
     end.ranges = ranges_;
     for (auto* w : writers)
@@ -493,8 +521,8 @@ void Simulator::run_fixed(const RunConfig& rc, const std::vector<output::Writer*
                           output::RunEnd& end) {
     const Timing& t = rc.timing;
     const OutputClock clock(t);
-    const FixedGrid grid(t, clock);
-    for (long n = 1; n <= grid.steps; ++n) {
+    const FixedGrid grid(t, clock, start_time_);
+    for (long n = grid.first + 1; n <= grid.steps; ++n) {
         double time = grid.time(n);
         // --exact-samples: a switching instant strictly between two steps gets a step of its
         // own, ending on it (an accepted point, not a row: IMPULS fires, ZHOLD samples there);
@@ -532,8 +560,8 @@ void Simulator::run_variable(const RunConfig& rc, const std::vector<output::Writ
     const Timing& t = rc.timing;
     const OutputClock clock(t);
     double h = std::min(t.delt, t.delmax);
-    long next_print = 1; // the next output tick
-    double time = 0.0;
+    long next_print = first_tick_; // the next output tick
+    double time = start_time_;
     bool after_switch = false; // the accepted point is a switching instant
     while (time < t.fintim) {
         const double print_time = clock.time(next_print);

@@ -89,6 +89,7 @@ enum class PassKind : std::uint8_t {
     Solver,     // an evaluation CVODE asked for (KEEP=0)
     LeftLimit,  // just before a switching instant (KEEP=0)
     RightLimit, // just after a switching instant (KEEP=0)
+    Resumed,    // CONTINUE: the pass where a continued run starts, with its data (KEEP=0)
     Terminal,   // the TERMINAL section, once per run (not a DYNAMIC pass)
 };
 
@@ -118,7 +119,9 @@ class Simulator {
         const Timing& t;
         const OutputClock& clock;
         long steps, stride;
-        FixedGrid(const Timing& timing, const OutputClock& output_clock);
+        long first = 0; // the step the run starts after: 0, or a continued run's start
+        // `start`: a continued run's start TIME, a whole number of DELT (Simulator::run checks).
+        FixedGrid(const Timing& timing, const OutputClock& output_clock, double start = 0.0);
         // TIME after step n (D3): n*DELT, the output time at a tick, FINTIM last.
         [[nodiscard]] double time(long n) const;
         // The row kind of the point after step n.
@@ -279,6 +282,9 @@ class Simulator {
     std::vector<lower::Slot> record_; // plotted, not printed
     std::vector<std::string> record_names_;
     std::vector<output::RangeEntry> ranges_;
+    // Where this run starts: TIME 0 and tick 1, or where the run it continues ended (CONTINUE).
+    double start_time_ = 0.0;
+    long first_tick_ = 1;
     bool locate_option_ = false;   // set_locate_finish
     bool locate_finish_ = false;   // this run locates its FINISH crossing
     int run_number_ = 1;           // RunConfig::number, for notes

@@ -191,6 +191,16 @@ void ModelBuilder::finish_card(const ast::Card& c) {
 }
 
 void ModelBuilder::end_card(const ast::Card& c) {
+    if (c.keyword == "CONTINUE") {
+        // CONTINUE goes on from the final state of the run before it: there must be one.
+        if (!after_first_end_) {
+            error(c, first_offset(c),
+                  "CONTINUE takes the place of an END card after the first run: it continues "
+                  "the run before it, and there is none yet (end the first run with END)");
+            return;
+        }
+        run().continues = true;
+    }
     run().end = where(c, first_offset(c));
     model_.runs.emplace_back();
     after_first_end_ = true;

@@ -139,6 +139,7 @@ struct RunBlock {
     std::vector<NamedValue> relerr, abserr;
     std::map<std::string, FunctionTable> tables; // FUNCTION cards (they persist like data)
     Located end;                                 // the END card (loc.line == 0 when implied)
+    bool continues = false; // ended by CONTINUE: the run goes on from the last run's end
 };
 
 struct Model {
