@@ -32,10 +32,15 @@ void difference(Eval eval, double z0, std::vector<double>& df, std::vector<doubl
         eval(at[k], f[k], y[k]);
     df.resize(f[0].size());
     dy.resize(y[0].size());
+    // Differences first: values that do not depend on z give exactly 0 (f0 - 8 f1 + ... in
+    // that order leaves a few ulps of f).
+    auto d = [h](const std::vector<double>* v, std::size_t i) {
+        return ((v[0][i] - v[3][i]) + 8 * (v[2][i] - v[1][i])) / (12 * h);
+    };
     for (std::size_t i = 0; i < df.size(); ++i)
-        df[i] = (f[0][i] - 8 * f[1][i] + 8 * f[2][i] - f[3][i]) / (12 * h);
+        df[i] = d(f, i);
     for (std::size_t i = 0; i < dy.size(); ++i)
-        dy[i] = (y[0][i] - 8 * y[1][i] + 8 * y[2][i] - y[3][i]) / (12 * h);
+        dy[i] = d(y, i);
 }
 
 } // namespace

@@ -87,7 +87,8 @@ TEST(AnalysisLinearize, NonlinearJacobianAtTime) {
         EXPECT_DOUBLE_EQ(a.lin.time, t);
         expect_matrix(a.lin.A, {{-2 / (1 + t)}}, "A");
         expect_matrix(a.lin.C, {{3}}, "C");
-        expect_matrix(a.lin.B, {{0}}, "B");
+        // Nothing reads Y: exactly 0, not a few ulps (the "reaches nothing" refusal relies on it).
+        EXPECT_EQ(a.lin.B[0][0], 0.0) << t;
         expect_matrix(a.lin.D, {{1}}, "D");
         expect_near_rel(a.lin.residual[0], -1 / ((1 + t) * (1 + t)), "x' = -x^2");
     }
