@@ -76,10 +76,16 @@ constexpr std::array kKeywords = {
 
 };
 
-// Keywords of later stages of the language; named here so the message says what is missing.
+// Translator controls of CSMP csmp has no use for, each with what to write instead, so the
+// message says what is missing and what serves.
+struct Unsupported {
+    const char* word;
+    const char* instead;
+};
 constexpr std::array kNotYetSupported = {
-    "DECK",
-    "OVERLAY",
+    Unsupported{"DECK", "csmp translates and runs the deck in one step: leave the card out"},
+    Unsupported{"OVERLAY", "csmp has no overlay limits: leave the card out, or split a model "
+                           "across files with INCLUDE"},
 };
 
 std::string upper(std::string_view s) {
@@ -192,8 +198,8 @@ class CardParser {
         card.statement = index;
         // IF, GO TO, DO, CALL, WRITE, FORMAT among the sorted statements.
         if (is_fortran_statement(t) && word != "CONTINUE" &&
-            std::find(kNotYetSupported.begin(), kNotYetSupported.end(), word) ==
-                kNotYetSupported.end()) {
+            std::none_of(kNotYetSupported.begin(), kNotYetSupported.end(),
+                         [&](const Unsupported& u) { return word == u.word; })) {
             const std::string what = word == "GO"
                                          ? std::string("GO TO")
                                          : word.substr(0, word.find_first_of("0123456789"));
@@ -241,9 +247,10 @@ class CardParser {
     std::string unknown_statement_message(const std::string& word) const {
 
         if (word.empty()) return "this card is not a CSMP statement";
-        for (const char* k : kNotYetSupported) {
-            if (word == k)
-                return "'" + word + "' statements are not supported yet by this version of csmp";
+        for (const auto& k : kNotYetSupported) {
+            if (word == k.word)
+                return "'" + word + "' statements are not supported by this version of csmp; " +
+                       k.instead;
         }
         std::string m = "'" + word + "' is not a CSMP statement (LABEL INCORRECTLY WRITTEN)";
         if (auto hint = closest_keyword(word)) m += "; did you mean " + *hint + "?";

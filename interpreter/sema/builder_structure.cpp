@@ -202,17 +202,29 @@ void ModelBuilder::hoist_operand(const ast::Card& c, ast::Operand& op, Section& 
     op = ref;
 }
 
-// CSMP functions this version does not have yet.
+// CSMP III functions whose arguments no source available to csmp documents, each with what a
+// deck can write instead (docs/language.md section 12).
+const std::map<std::string, std::string>& planned_functions() {
+    static const std::map<std::string, std::string> planned = {
+        {"PIPE", "for a transport delay write DELAY(N, P, X) (X delayed by P, from N points)"},
+        {"TWOVAR", "for a function of two variables write a FORTRAN FUNCTION F(X, Y) after STOP "
+                   "(it may interpolate in DIMENSIONed tables), or pick between AFGEN tables "
+                   "of X with FCNSW/INSW on Y"},
+    };
+    return planned;
+}
+
 bool ModelBuilder::is_planned_function(const std::string& n) {
-    static const std::set<std::string> planned = {"PIPE", "TWOVAR"};
-    return planned.count(n) != 0;
+    return planned_functions().count(n) != 0;
 }
 
 std::string ModelBuilder::unknown_function_message(const ast::Call& call) {
     const std::string& n = call.function.id;
-    if (is_planned_function(n))
-        return n + " is a CSMP III function whose arguments no source available to csmp "
-                   "documents (docs/language.md §12); it is not supported";
+    if (auto it = planned_functions().find(n); it != planned_functions().end())
+        return n +
+               " is a CSMP III function whose arguments no source available to csmp "
+               "documents (docs/language.md §12); it is not supported: " +
+               it->second;
 
     std::string m = "unknown function '" + n + "'";
     std::vector<std::string_view> names;
