@@ -354,15 +354,20 @@ void Simulator::embedded_error(const Tableau& tab, double h) {
     }
 }
 
+// A switching or step-bounding site's explicit arguments, read from their slots now.
+const double* Simulator::site_args(const lower::SwitchSite& s, double (&args)[8]) const {
+    const std::size_t n = std::min<std::size_t>(s.args.size(), 8);
+    for (std::size_t k = 0; k < n; ++k)
+        args[k] = v_[s.args[k]];
+    return args;
+}
+
 double Simulator::next_switch(double after) const {
     double best = HUGE_VAL;
     double args[8];
     for (const auto& s : m_.switches) {
-        const std::size_t n = std::min<std::size_t>(s.args.size(), 8);
-        for (std::size_t k = 0; k < n; ++k)
-            args[k] = v_[s.args[k]];
         const double* cells = s.cells == ~0u ? nullptr : &v_[s.cells];
-        best = std::min(best, s.fn(args, cells, after));
+        best = std::min(best, s.fn(site_args(s, args), cells, after));
     }
     return best;
 }
@@ -370,12 +375,8 @@ double Simulator::next_switch(double after) const {
 double Simulator::step_cap(double delmax) const {
     double cap = delmax;
     double args[8];
-    for (const auto& s : m_.step_caps) {
-        const std::size_t n = std::min<std::size_t>(s.args.size(), 8);
-        for (std::size_t k = 0; k < n; ++k)
-            args[k] = v_[s.args[k]];
-        cap = std::min(cap, s.cap(args));
-    }
+    for (const auto& s : m_.step_caps)
+        cap = std::min(cap, s.cap(site_args(s, args)));
     return cap;
 }
 

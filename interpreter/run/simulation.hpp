@@ -185,6 +185,7 @@ class Simulator {
     void embedded_error(const Tableau& tab, double h);
     // The next switching instant of any source after `after` (+infinity when none).
     [[nodiscard]] double next_switch(double after) const;
+    const double* site_args(const lower::SwitchSite& s, double (&args)[8]) const;
     // The next switching instant after `time` (those within kLandingTolerance*`spacing` of it
     // are behind us), or `tick` itself when the instant is the same instant as `tick`: a step
     // that lands on the tick then lands on the switch too (its limits probed), instead of
