@@ -194,10 +194,11 @@ TEST(Finish, LocateFinishFindsTheCrossingWithinDelminForEveryMethod) {
         // STIFF locates by CVODE's root finding (its own tolerance, far below DELMIN here).
         EXPECT_NEAR(t, 0.3141592, 1.0e-6) << m;
         EXPECT_GE(csv.rows.back()[2], 0.3141592 - 1e-9) << m; // the condition holds there
-        if (std::string(m) != "STIFF")
+        if (std::string(m) != "STIFF") {
             EXPECT_NE(r.err.find("run 1: the FINISH crossing is at TIME=0.314159"),
                       std::string::npos)
                 << m << r.err;
+        }
     }
 }
 
