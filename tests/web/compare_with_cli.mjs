@@ -62,6 +62,11 @@ const libmSensitive = new Map([
   ['tests/decks/stiff/robertson_decades_tight.csmp', "CVODE's step control (pow)"],
   ['tests/decks/stiff/switch_lags_stiff.csmp', "CVODE's step control (pow)"],
   ['tests/decks/stiff/vdpol_mu1000.csmp', "CVODE's step control (pow)"],
+  // Since CVODE's bounds are 0.003 x RELERR/ABSERR (docs/semantics.md), these take more steps
+  // chosen by pow() too.
+  ['tests/decks/stiff/robertson_1e11.csmp', "CVODE's step control (pow)"],
+  ['tests/decks/stiff/sten_ex4_cascade_stiff.csmp', "CVODE's step control (pow)"],
+  ['tests/decks/stiff/vdpol_eps1e-6.csmp', "CVODE's step control (pow)"],
 ]);
 
 function numericallyClose(a, b) {
