@@ -140,10 +140,12 @@ TEST(SampledData, ASwitchAFewUlpsFromAPrintTimeIsThatPrintTime) {
     EXPECT_NEAR(r.last("Y"), 0.2, 1e-5); // RKS at its default bounds: ABSERR 1e-3, RELERR 1e-4
     EXPECT_LE(r.rejected, 2);
     for (const auto& row : r.rows) {
-        if (std::fabs(row.time - 0.3) < 1e-9 || std::fabs(row.time - 0.8) < 1e-9)
+        if (std::fabs(row.time - 0.3) < 1e-9 || std::fabs(row.time - 0.8) < 1e-9) {
             EXPECT_EQ(row.values[0], 1.0) << "P at " << row.time;
-        if (std::fabs(row.time - 0.4) < 1e-9 || std::fabs(row.time - 0.9) < 1e-9)
+        }
+        if (std::fabs(row.time - 0.4) < 1e-9 || std::fabs(row.time - 0.9) < 1e-9) {
             EXPECT_EQ(row.values[0], 0.0) << "P at " << row.time;
+        }
     }
 }
 
@@ -154,7 +156,9 @@ TEST(SampledData, DelayPointsSetItsResolutionUnderVariableSteps) {
     auto r = run_ok("      X = SIN(TIME)\n      Y = DELAY(100, 1.0, X)\n"
                     "TIMER FINTIM=3.0, PRDEL=0.25, DELMAX=0.25\nPRINT Y\nEND\n");
     for (const auto& row : r.rows) {
-        if (row.time >= 1.0) EXPECT_NEAR(row.values[0], std::sin(row.time - 1.0), 2e-5) << row.time;
+        if (row.time >= 1.0) {
+            EXPECT_NEAR(row.values[0], std::sin(row.time - 1.0), 2e-5) << row.time;
+        }
     }
 }
 
