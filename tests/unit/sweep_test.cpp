@@ -272,13 +272,16 @@ TEST(SweepCli, AnInterruptStopsTheSweepAndKeepsWhatIsDone) {
     // A case is handed to the files before its lines of the table are printed, so a table line
     // of CASE 1 on stdout (line-buffered by stdbuf, not the block buffering of a file) is the
     // event to wait for: polled for up to 60 s, however slow the machine, never a fixed sleep.
-    auto r = run_shell(R"(stdbuf -oL $CSMP sweep d.csmp --set K=0.5:2:400 --set FINTIM=20000 -j 1 \
+    // (stdbuf preloads its library before the AddressSanitizer runtime, which ASan refuses unless
+    // told not to check the order: harmless for a library that only calls setvbuf.)
+    auto r = run_shell(
+        R"(ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0"   stdbuf -oL $CSMP sweep d.csmp --set K=0.5:2:400 --set FINTIM=20000 -j 1 \
   --csv s.csv --summary m.csv > table & pid=$!
 for i in $(seq 600); do grep -q '^ *1  ' table && break; sleep 0.1; done
 grep -q '^ *1  ' table && echo yes > case1_done
 kill -INT $pid; wait $pid; echo $? > code
 )",
-                       kDeck, {"code", "s.csv", "m.csv", "case1_done", "table"});
+        kDeck, {"code", "s.csv", "m.csv", "case1_done", "table"});
     ASSERT_EQ(r.files["case1_done"], "yes\n") << "case 1 not done within 60 s; table:\n"
                                               << r.files["table"] << r.err;
     EXPECT_EQ(r.files["code"], "130\n") << r.err;
